@@ -1,0 +1,173 @@
+"""HDF5, the main pack format.
+
+Layout (format ``particula_mj.pack`` version 1)::
+
+    /                 attrs: format, format_version, spec_toml, model_xml, provenance (JSON),
+                             seed, particula_mj_version, mujoco_version
+    /grains/          one dataset per per-grain column, shape (n,) or (n, k):
+                      id, layer, group, shape_id, scale [m], position [m], quaternion (w,x,y,z),
+                      volume [m^3], area [m^2], sphericity, equivalent_diameter [m], mass [kg],
+                      density [kg/m^3], active, cemented; attrs group_names (JSON)
+    /shapes/<k>/      unit shape k (target diameter 1 m): vertices, faces (full resolution) and
+                      parts/<j>/vertices, faces (convex collision parts, grain frame);
+                      attrs kind, primitive (JSON), params (JSON).
+                      Grain i's parts in its own frame are scale[i] x shapes/<shape_id[i]>/parts.
+    /contacts/        pairs (k,2; -1 container, -2 lid), points, normals, normal_force [N],
+                      tangential_force [N], distance [m]
+    /container        attrs kind, size [m], wall_thickness [m], friction
+    /lid              attrs height [m], force [N], target_force [N], area [m^2] (when present)
+    /analysis         attrs results (JSON) when analysis results were stored
+
+The file is written to ``<path>.part`` and renamed when complete, so an interrupted write
+never leaves a file that looks complete.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from types import MappingProxyType
+
+import h5py
+import numpy as np
+
+from ..grains.grain import ConvexPart, Grain
+from ..pack import Contacts, ContainerGeometry, LidState, Pack
+from ..spec import loads
+
+FORMAT = "particula_mj.pack"
+FORMAT_VERSION = 1
+GRAIN_COLUMNS = ("layer", "group", "shape_id", "scale", "position", "quaternion", "volume", "area",
+                 "sphericity", "equivalent_diameter", "mass", "density", "active", "cemented")
+CONTACT_COLUMNS = ("pairs", "points", "normals", "normal_force", "tangential_force", "distance")
+
+
+class NotAPackError(ValueError):
+    """The file exists but is not a particula_mj pack."""
+
+
+def _json_default(o):
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, MappingProxyType):
+        return dict(o)
+    return str(o)
+
+
+def to_json(obj) -> str:
+    return json.dumps(obj, default=_json_default)
+
+
+def save_pack(pack: Pack, path: str | Path) -> Path:
+    """Write ``pack`` to ``path`` (atomically). Returns the path."""
+    path = Path(path)
+    tmp = path.with_name(path.name + ".part")
+    try:
+        with h5py.File(tmp, "w") as f:
+            f.attrs["format"] = FORMAT
+            f.attrs["format_version"] = FORMAT_VERSION
+            f.attrs["spec_toml"] = pack.provenance.get("spec_toml") or _spec_toml(pack)
+            f.attrs["model_xml"] = pack.model_xml
+            f.attrs["provenance"] = to_json({k: v for k, v in pack.provenance.items() if k != "spec_toml"})
+            f.attrs["seed"] = pack.spec.seed
+            f.attrs["particula_mj_version"] = str(pack.provenance.get("particula_mj", ""))
+            f.attrs["mujoco_version"] = str(pack.provenance.get("mujoco", ""))
+            g = f.create_group("grains")
+            g.create_dataset("id", data=np.arange(pack.n))
+            for name in GRAIN_COLUMNS:
+                g.create_dataset(name, data=np.asarray(getattr(pack, name)), compression="gzip")
+            g.attrs["group_names"] = json.dumps(list(pack.group_names))
+            s = f.create_group("shapes")
+            for k, shape in enumerate(pack.shapes):
+                sk = s.create_group(str(k))
+                sk.create_dataset("vertices", data=shape.vertices)
+                sk.create_dataset("faces", data=shape.faces)
+                sk.attrs["kind"] = shape.kind
+                sk.attrs["primitive"] = to_json(shape.primitive)
+                sk.attrs["params"] = to_json(dict(shape.params))
+                parts = sk.create_group("parts")
+                for j, part in enumerate(shape.parts):
+                    pj = parts.create_group(str(j))
+                    pj.create_dataset("vertices", data=part.vertices)
+                    pj.create_dataset("faces", data=part.faces)
+            c = f.create_group("contacts")
+            for name in CONTACT_COLUMNS:
+                c.create_dataset(name, data=getattr(pack.contacts, name), compression="gzip")
+            cont = f.create_group("container")
+            for name in ("kind", "size", "wall_thickness", "friction"):
+                cont.attrs[name] = getattr(pack.container, name)
+            if pack.lid is not None:
+                lid = f.create_group("lid")
+                for name in ("height", "force", "target_force", "area"):
+                    lid.attrs[name] = getattr(pack.lid, name)
+            if pack.analysis:
+                f.create_group("analysis").attrs["results"] = to_json(pack.analysis)
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    return path
+
+
+def _spec_toml(pack: Pack) -> str:
+    from ..spec import dumps
+
+    return dumps(pack.spec)
+
+
+def store_analysis(path: str | Path, results: dict) -> None:
+    """Add (or replace) analysis results in an existing pack file."""
+    with h5py.File(path, "a") as f:
+        if "analysis" in f:
+            del f["analysis"]
+        f.create_group("analysis").attrs["results"] = to_json(results)
+
+
+def _check(path: Path) -> None:
+    if not path.is_file():
+        raise FileNotFoundError(f"pack file {str(path)!r} not found")
+    if not h5py.is_hdf5(path):
+        raise NotAPackError(f"{str(path)!r} is not an HDF5 file, so not a particula_mj pack")
+
+
+def load_pack(path: str | Path) -> Pack:
+    """Read a pack written by :func:`save_pack`.
+
+    Raises:
+        FileNotFoundError: no such file.
+        NotAPackError: not HDF5, or HDF5 without the pack format marker.
+    """
+    path = Path(path)
+    _check(path)
+    with h5py.File(path, "r") as f:
+        if f.attrs.get("format") != FORMAT:
+            raise NotAPackError(f"{str(path)!r} is an HDF5 file but not a particula_mj pack (no '{FORMAT}' format attribute)")
+        spec = loads(f.attrs["spec_toml"])
+        g = f["grains"]
+        cols = {name: g[name][()] for name in GRAIN_COLUMNS}
+        shapes = []
+        for k in range(len(f["shapes"])):
+            sk = f["shapes"][str(k)]
+            parts = tuple(ConvexPart(sk["parts"][str(j)]["vertices"][()], sk["parts"][str(j)]["faces"][()])
+                          for j in range(len(sk["parts"])))
+            prim = json.loads(sk.attrs["primitive"])
+            prim = None if prim is None else (prim[0], tuple(prim[1]))
+            shapes.append(Grain(str(sk.attrs["kind"]), sk["vertices"][()], sk["faces"][()], parts, prim,
+                                MappingProxyType(json.loads(sk.attrs["params"]))))
+        contacts = Contacts(*(f["contacts"][name][()] for name in CONTACT_COLUMNS))
+        ca = f["container"].attrs
+        container = ContainerGeometry(str(ca["kind"]), tuple(float(x) for x in ca["size"]),
+                                      float(ca["wall_thickness"]), float(ca["friction"]))
+        lid = None
+        if "lid" in f:
+            la = f["lid"].attrs
+            lid = LidState(float(la["height"]), float(la["force"]), float(la["target_force"]), float(la["area"]))
+        prov = json.loads(f.attrs["provenance"])
+        prov["spec_toml"] = str(f.attrs["spec_toml"])
+        analysis = json.loads(f["analysis"].attrs["results"]) if "analysis" in f else {}
+        return Pack(spec=spec, shapes=tuple(shapes), group_names=tuple(json.loads(g.attrs["group_names"])),
+                    contacts=contacts, container=container, lid=lid, model_xml=str(f.attrs["model_xml"]),
+                    provenance=prov, analysis=analysis, **cols)

@@ -1,0 +1,245 @@
+"""Scene building with mujoco.MjSpec: container, optional shaker and lid, grains.
+
+Only what a scene calls for is compiled:
+
+* no shaking -> the container is static world geometry (no body, joints or actuators);
+  shaking -> a container body on slide (x, y, z) and/or hinge (x, y) joints driven by
+  position actuators about its bottom centre;
+* no lid -> no lid body; a lid -> one body on a vertical slide joint with one actuator
+  (a force motor for a prescribed pressure, or a position servo for a prescribed height);
+* frictionless grains -> condim 1 contacts; cemented grains -> static geoms (no joint,
+  welded to the world, so they never collide with the container or each other);
+* grains not yet released are "parked": no collisions, gravity compensated, asleep.
+
+Grain ``i`` is body ``grain{i}`` with a free joint ``grain{i}``; its geoms are
+``grain{i}_{k}``. The container floor's top face is z = 0.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from ..pack import ContainerGeometry
+from ..sim.population import Population
+from ..sim.presets import SolverOptions, damping_ratio
+from ..spec import Lid, Shaking
+
+GEOM = mujoco.mjtGeom
+_PRIMITIVE = {"sphere": GEOM.mjGEOM_SPHERE, "ellipsoid": GEOM.mjGEOM_ELLIPSOID,
+              "box": GEOM.mjGEOM_BOX, "cylinder": GEOM.mjGEOM_CYLINDER}
+CYLINDER_SEGMENTS = 48
+LID_THICKNESS_FRACTION = 0.05
+LID_GAP_FRACTION = 0.01
+
+
+@dataclass(frozen=True)
+class SceneLayout:
+    """Derived geometry of the scene.
+
+    Attributes:
+        wall_height: simulated wall height (>= container height, room to drop grains), m.
+        park_origin: (3,) where parked grains wait, m.
+        park_spacing: distance between parked grains, m.
+        lid_area: lid area, m^2 (0 without lid).
+        lid_thickness: m.
+        lid_park_height: z of the lid's lower face while parked, m.
+    """
+
+    wall_height: float
+    park_origin: tuple[float, float, float]
+    park_spacing: float
+    lid_area: float
+    lid_thickness: float
+    lid_park_height: float
+
+
+def scene_layout(pop: Population, drop_height: float, with_lid: bool) -> SceneLayout:
+    c = pop.container
+    d_max = float(2 * pop.radius.max())
+    d_mean = float(pop.diameter.mean())
+    wall_height = c.size[2] + (drop_height + 2.0) * max(d_max, d_mean)
+    width = max(c.size[0], c.size[1])
+    park = (2.0 * width + 10 * d_max, 0.0, wall_height + 10 * d_max)
+    gap = LID_GAP_FRACTION * min(c.size[0], c.size[1])
+    if c.kind == "cylinder":
+        area = math.pi * (c.size[0] / 2 - gap) ** 2
+    else:
+        area = (c.size[0] - 2 * gap) * (c.size[1] - 2 * gap)
+    thick = LID_THICKNESS_FRACTION * min(c.size[0], c.size[1])
+    return SceneLayout(wall_height, park, 1.2 * d_max, area if with_lid else 0.0, thick,
+                       wall_height + 2 * d_max)
+
+
+def new_scene(pop: Population, opts: SolverOptions, gravity: float, shaking: Shaking | None,
+              lid: Lid | None, layout: SceneLayout) -> mujoco.MjSpec:
+    """A scene with the container (static, or on a shaker when ``shaking`` is given) and,
+    when ``lid`` is given, a parked lid. Grains are added with :func:`add_grains`."""
+    s = mujoco.MjSpec()
+    s.modelname = "particula_mj_pack"
+    o = s.option
+    o.timestep = opts.timestep
+    o.gravity = [0.0, 0.0, -gravity]
+    o.solver = {"Newton": mujoco.mjtSolver.mjSOL_NEWTON, "CG": mujoco.mjtSolver.mjSOL_CG,
+                "PGS": mujoco.mjtSolver.mjSOL_PGS}[opts.solver]
+    o.iterations = opts.iterations
+    o.tolerance = opts.tolerance
+    o.cone = mujoco.mjtCone.mjCONE_ELLIPTIC if opts.cone == "elliptic" else mujoco.mjtCone.mjCONE_PYRAMIDAL
+    o.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    if opts.sleep:
+        o.enableflags |= mujoco.mjtEnableBit.mjENBL_SLEEP
+        o.sleep_tolerance = opts.sleep_tolerance
+    s.compiler.degree = False
+    _add_container(s, pop.container, layout, opts, shaking)
+    if lid is not None:
+        _add_lid(s, pop.container, layout, opts, lid)
+    return s
+
+
+def _wall_geoms(c: ContainerGeometry, height: float):
+    """(type, size, pos, euler) of the floor and walls of container ``c``."""
+    t = c.wall_thickness
+    x, y = c.size[0] / 2, c.size[1] / 2
+    out = [(GEOM.mjGEOM_BOX, (x + t, y + t, t / 2), (0, 0, -t / 2), (0, 0, 0))]
+    hz = height / 2
+    if c.kind == "box":
+        out += [(GEOM.mjGEOM_BOX, (t / 2, y + t, hz), (sx * (x + t / 2), 0, hz), (0, 0, 0)) for sx in (-1, 1)]
+        out += [(GEOM.mjGEOM_BOX, (x + t, t / 2, hz), (0, sy * (y + t / 2), hz), (0, 0, 0)) for sy in (-1, 1)]
+    else:
+        r = x
+        half_w = (r + t) * math.tan(math.pi / CYLINDER_SEGMENTS) * 1.02
+        for k in range(CYLINDER_SEGMENTS):
+            a = 2 * math.pi * k / CYLINDER_SEGMENTS
+            out.append((GEOM.mjGEOM_BOX, (t / 2, half_w, hz),
+                        ((r + t / 2) * math.cos(a), (r + t / 2) * math.sin(a), hz), (0, 0, a)))
+    return out
+
+
+def _add_container(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, opts: SolverOptions,
+                   shaking: Shaking | None) -> None:
+    parent = s.worldbody
+    if shaking is not None:
+        parent = s.worldbody.add_body(name="container", pos=[0, 0, 0])
+        parent.gravcomp = 1.0
+        axes = []
+        if shaking.translational:
+            axes += [("container_x", mujoco.mjtJoint.mjJNT_SLIDE, (1, 0, 0)),
+                     ("container_y", mujoco.mjtJoint.mjJNT_SLIDE, (0, 1, 0)),
+                     ("container_z", mujoco.mjtJoint.mjJNT_SLIDE, (0, 0, 1))]
+        if shaking.rotational:
+            axes += [("container_rx", mujoco.mjtJoint.mjJNT_HINGE, (1, 0, 0)),
+                     ("container_ry", mujoco.mjtJoint.mjJNT_HINGE, (0, 1, 0))]
+        for name, jtype, axis in axes:
+            parent.add_joint(name=name, type=jtype, axis=list(axis), pos=[0, 0, 0])
+    friction = c.friction
+    for k, (gtype, size, pos, euler) in enumerate(_wall_geoms(c, layout.wall_height)):
+        g = parent.add_geom(name=f"wall{k}", type=gtype, size=list(size), pos=list(pos),
+                            friction=[friction, 0.005, 0.0001], condim=1 if friction == 0 else 3,
+                            solref=[opts.solref_timeconst, 1.0], solimp=list(opts.solimp) + [0.5, 2.0],
+                            rgba=[0.6, 0.6, 0.65, 0.3])
+        g.alt.euler = list(euler)
+        if shaking is not None:
+            g.density = 5000.0
+
+
+def add_shaker_actuators(s: mujoco.MjSpec, kp: float, kv: float) -> None:
+    """Position servos on every container joint (called by the shaking protocol)."""
+    for j in s.joints:
+        if j.name.startswith("container_"):
+            s.add_actuator(name=f"act_{j.name}", target=j.name, trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                           gainprm=[kp] + [0] * 9, biasprm=[0, -kp, -kv] + [0] * 7,
+                           biastype=mujoco.mjtBias.mjBIAS_AFFINE)
+
+
+def _add_lid(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, opts: SolverOptions, lid: Lid) -> None:
+    gap = LID_GAP_FRACTION * min(c.size[0], c.size[1])
+    th = layout.lid_thickness
+    body = s.worldbody.add_body(name="lid", pos=[0, 0, layout.lid_park_height + th / 2])
+    body.add_joint(name="lid", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1], damping=0.0)
+    if c.kind == "cylinder":
+        gtype, size = GEOM.mjGEOM_CYLINDER, [c.size[0] / 2 - gap, th / 2, 0]
+    else:
+        gtype, size = GEOM.mjGEOM_BOX, [c.size[0] / 2 - gap, c.size[1] / 2 - gap, th / 2]
+    g = body.add_geom(name="lid", type=gtype, size=size, friction=[c.friction, 0.005, 0.0001],
+                      condim=1 if c.friction == 0 else 3, solref=[opts.solref_timeconst, 1.0],
+                      solimp=list(opts.solimp) + [0.5, 2.0], rgba=[0.8, 0.3, 0.2, 0.4])
+    g.density = 1000.0
+    # one actuator: gain/bias switched at run time between hold (servo) and press (motor)
+    s.add_actuator(name="lid", target="lid", trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                   gainprm=[1.0] + [0] * 9, biasprm=[0] * 10, biastype=mujoco.mjtBias.mjBIAS_AFFINE)
+    s.add_exclude(bodyname1="lid", bodyname2="world")
+    if any(b.name == "container" for b in s.bodies):
+        s.add_exclude(bodyname1="lid", bodyname2="container")
+
+
+def _mesh_name(sid: int, diameter: float, k: int) -> str:
+    return f"shape{sid}_{diameter:.9g}_{k}"
+
+
+def add_grains(s: mujoco.MjSpec, pop: Population, indices: np.ndarray, opts: SolverOptions,
+               layout: SceneLayout) -> None:
+    """Add grains ``indices`` to ``s``, parked (no collisions, no gravity)."""
+    existing = {m.name for m in s.meshes}
+    rows = max(1, int(math.sqrt(len(indices))))
+    for j, i in enumerate(indices):
+        i = int(i)
+        grain = pop.shapes[pop.shape_id[i]]
+        d = float(pop.diameter[i])
+        px = layout.park_origin[0] + (j % rows) * layout.park_spacing
+        py = layout.park_origin[1] + (j // rows) * layout.park_spacing
+        body = s.worldbody.add_body(name=f"grain{i}", pos=[px, py, layout.park_origin[2]])
+        body.add_freejoint(name=f"grain{i}")
+        body.gravcomp = 1.0
+        mu = float(pop.friction[i])
+        common = dict(friction=[mu, 0.005, 0.0001], condim=1 if mu == 0 else 3,
+                      solref=[opts.solref_timeconst, damping_ratio(float(pop.restitution[i]))],
+                      solimp=list(opts.solimp) + [0.5, 2.0], contype=0, conaffinity=0)
+        if grain.primitive is not None:
+            kind, size = grain.primitive
+            size = [d * v for v in size] + [0.0] * (3 - len(size))
+            g = body.add_geom(name=f"grain{i}_0", type=_PRIMITIVE[kind], size=size, **common)
+            g.density = float(pop.density[i])
+            continue
+        for k, part in enumerate(grain.parts):
+            name = _mesh_name(int(pop.shape_id[i]), d, k)
+            if name not in existing:
+                s.add_mesh(name=name, uservert=(part.vertices * d).ravel().tolist())
+                existing.add(name)
+            g = body.add_geom(name=f"grain{i}_{k}", type=GEOM.mjGEOM_MESH, meshname=name, **common)
+            g.density = float(pop.density[i])
+
+
+def set_released_in_spec(s: mujoco.MjSpec, indices: np.ndarray) -> None:
+    """Mark grains as released in the spec (collisions on, gravity on), so a recompile keeps
+    them live."""
+    for i in indices:
+        body = s.body(f"grain{int(i)}")
+        body.gravcomp = 0.0
+        for g in body.geoms:
+            g.contype = 1
+            g.conaffinity = 1
+
+
+def cement_grains(s: mujoco.MjSpec, indices: np.ndarray, qpos: np.ndarray) -> None:
+    """Turn grains into static geometry at their current poses.
+
+    Args:
+        s: the scene.
+        indices: (k,) grain ids.
+        qpos: (k, 7) their free-joint positions (x, y, z, qw, qx, qy, qz).
+    """
+    for i, q in zip(indices, qpos):
+        body = s.body(f"grain{int(i)}")
+        s.delete(s.joint(f"grain{int(i)}"))
+        body.pos = q[:3].tolist()
+        body.quat = q[3:7].tolist()
+        body.gravcomp = 0.0
+
+
+def remove_grains(s: mujoco.MjSpec, indices: np.ndarray) -> None:
+    """Delete grains from the scene (they stay in the pack's output)."""
+    for i in indices:
+        s.delete(s.body(f"grain{int(i)}"))

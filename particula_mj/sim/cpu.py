@@ -1,0 +1,241 @@
+"""MjData stepping for one pack on the CPU.
+
+:class:`Simulation` owns the MjSpec, the compiled model and its data, and knows which grain
+is where in them. It steps in chunks (``mj_step(..., nstep)``), checks health after each
+chunk (NaN/Inf, MuJoCo warnings) and records the wall time spent inside MuJoCo, so the
+protocol above it only speaks of grains, not of qpos addresses.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from ..pack import CONTAINER_ID, LID_ID, Contacts
+from ..scene import builder
+from .population import Population
+from .presets import SolverOptions
+
+PENDING, PARKED, RELEASED, CEMENTED, REMOVED = range(5)
+_WARNINGS = ("mjWARN_INERTIA", "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL",
+             "mjWARN_BADQPOS", "mjWARN_BADQVEL", "mjWARN_BADQACC", "mjWARN_BADCTRL")
+
+
+class SimulationDiverged(RuntimeError):
+    """The simulation produced NaN/Inf or MuJoCo reported bad accelerations."""
+
+
+@dataclass
+class StepTimer:
+    """Wall time inside MuJoCo versus total, s."""
+
+    mujoco_s: float = 0.0
+    steps: int = 0
+    started: float = field(default_factory=time.perf_counter)
+
+    @property
+    def total_s(self) -> float:
+        return time.perf_counter() - self.started
+
+
+class Simulation:
+    """One pack's MuJoCo state.
+
+    Args:
+        pop: the grain population.
+        opts: resolved solver options.
+        spec: the scene (container, optional shaker/lid), grains added later.
+        layout: scene layout.
+    """
+
+    def __init__(self, pop: Population, opts: SolverOptions, spec: mujoco.MjSpec, layout: builder.SceneLayout):
+        self.pop = pop
+        self.opts = opts
+        self.spec = spec
+        self.layout = layout
+        self.status = np.full(pop.n, PENDING, dtype=np.int8)
+        self.final_pose = np.zeros((pop.n, 7))
+        self.final_pose[:, 3] = 1.0
+        self.timer = StepTimer()
+        self.warnings: dict[str, int] = {}
+        self.model = spec.compile()
+        self.data = mujoco.MjData(self.model)
+        self._index()
+
+    # -- structure ------------------------------------------------------------------------
+    def _index(self) -> None:
+        m = self.model
+        n = self.pop.n
+        self.body = np.full(n, -1)
+        self.qadr = np.full(n, -1)
+        self.vadr = np.full(n, -1)
+        for i in np.flatnonzero(self.status != PENDING):
+            if self.status[i] == REMOVED:
+                continue
+            b = m.body(f"grain{i}").id
+            self.body[i] = b
+            if self.status[i] != CEMENTED:
+                j = m.body_jntadr[b]
+                self.qadr[i] = m.jnt_qposadr[j]
+                self.vadr[i] = m.jnt_dofadr[j]
+        self.body_to_grain = np.full(m.nbody, CONTAINER_ID)
+        live = self.body >= 0
+        self.body_to_grain[self.body[live]] = np.flatnonzero(live)
+        lid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "lid")
+        if lid >= 0:
+            self.body_to_grain[lid] = LID_ID
+        self.lid_body = lid
+        self._qidx = (self.qadr[:, None] + np.arange(7)[None, :])
+        self._vidx = (self.vadr[:, None] + np.arange(6)[None, :])
+
+    def recompile(self) -> None:
+        """Recompile after a structural edit of ``self.spec``, keeping the state."""
+        self.model, self.data = self.spec.recompile(self.model, self.data)
+        self._index()
+
+    def add_layer(self, indices: np.ndarray) -> None:
+        """Add grains (parked) to the scene and recompile."""
+        live = np.flatnonzero(self.status == RELEASED)
+        builder.set_released_in_spec(self.spec, live)
+        builder.add_grains(self.spec, self.pop, indices, self.opts, self.layout)
+        self.status[indices] = PARKED
+        self.recompile()
+
+    def cement(self, indices: np.ndarray) -> None:
+        """Make grains static at their current poses."""
+        q = self.qpos(indices)
+        builder.set_released_in_spec(self.spec, np.flatnonzero(self.status == RELEASED))
+        builder.cement_grains(self.spec, indices, q)
+        self.final_pose[indices] = q
+        self.status[indices] = CEMENTED
+        self.recompile()
+
+    def remove(self, indices: np.ndarray) -> None:
+        """Remove grains from the simulation; their last poses are kept for the output."""
+        live = indices[self.status[indices] == RELEASED]
+        self.final_pose[live] = self.qpos(live)
+        builder.set_released_in_spec(self.spec, np.flatnonzero(self.status == RELEASED))
+        builder.remove_grains(self.spec, indices)
+        self.status[indices] = REMOVED
+        self.recompile()
+
+    # -- state ----------------------------------------------------------------------------
+    def qpos(self, indices: np.ndarray) -> np.ndarray:
+        """(k, 7) free-joint positions of live grains."""
+        return self.data.qpos[self._qidx[indices]].reshape(-1, 7)
+
+    def qvel(self, indices: np.ndarray) -> np.ndarray:
+        """(k, 6) free-joint velocities (linear world frame, angular local)."""
+        return self.data.qvel[self._vidx[indices]].reshape(-1, 6)
+
+    def poses(self) -> np.ndarray:
+        """(n, 7) pose of every grain (live from MjData, others as last recorded)."""
+        out = self.final_pose.copy()
+        live = np.flatnonzero((self.status == RELEASED) | (self.status == PARKED))
+        out[live] = self.qpos(live)
+        return out
+
+    def release(self, indices: np.ndarray, pos: np.ndarray, quat: np.ndarray, vel: np.ndarray) -> None:
+        """Release parked grains at ``pos`` (k, 3) with orientation ``quat`` (k, 4) and
+        linear velocity ``vel`` (k, 3)."""
+        m, d = self.model, self.data
+        for i, p, q, v in zip(indices, pos, quat, vel):
+            b = self.body[i]
+            m.body_gravcomp[b] = 0.0
+            m.body_contype[b] = 1
+            m.body_conaffinity[b] = 1
+            g0, ng = m.body_geomadr[b], m.body_geomnum[b]
+            m.geom_contype[g0:g0 + ng] = 1
+            m.geom_conaffinity[g0:g0 + ng] = 1
+            a, va = self.qadr[i], self.vadr[i]
+            d.qpos[a:a + 3] = p
+            d.qpos[a + 3:a + 7] = q
+            d.qvel[va:va + 6] = 0.0
+            d.qvel[va:va + 3] = v
+        self.status[indices] = RELEASED
+
+    def live(self) -> np.ndarray:
+        """Ids of released, moving (not cemented/removed) grains."""
+        return np.flatnonzero(self.status == RELEASED)
+
+    def speeds(self, indices: np.ndarray) -> np.ndarray:
+        """(k,) linear speeds, m/s."""
+        return np.linalg.norm(self.qvel(indices)[:, :3], axis=1)
+
+    def kinetic_energy(self) -> float:
+        """Kinetic energy of the released grains (translational + rotational), J."""
+        live = self.live()
+        if len(live) == 0:
+            return 0.0
+        v = self.qvel(live)
+        m = self.model
+        mass = m.body_mass[self.body[live]]
+        inertia = m.body_inertia[self.body[live]]
+        # angular velocity of a free joint is in the body frame; body_inertia is in the
+        # inertial frame, close enough for a rest criterion (exact for primitives)
+        return float(0.5 * (mass * (v[:, :3] ** 2).sum(1)).sum() + 0.5 * (inertia * v[:, 3:] ** 2).sum())
+
+    # -- stepping -------------------------------------------------------------------------
+    def step(self, nstep: int) -> None:
+        """Advance ``nstep`` timesteps, then check health."""
+        t0 = time.perf_counter()
+        mujoco.mj_step(self.model, self.data, nstep=nstep)
+        self.timer.mujoco_s += time.perf_counter() - t0
+        self.timer.steps += nstep
+        self.check_health()
+
+    def check_health(self) -> None:
+        """Raise SimulationDiverged naming the step and the grain on NaN/Inf or bad qacc."""
+        d = self.data
+        for w in _WARNINGS:
+            k = int(getattr(mujoco.mjtWarning, w))
+            count = int(d.warning[k].number)
+            if count:
+                self.warnings[w] = count
+        bad = not (np.isfinite(d.qpos).all() and np.isfinite(d.qvel).all())
+        if bad or self.warnings.get("mjWARN_BADQACC"):
+            live = np.flatnonzero(self.qadr >= 0)
+            vel = np.nan_to_num(np.abs(self.qvel(live)), nan=np.inf).max(axis=1) if len(live) else np.zeros(0)
+            culprit = int(live[np.argmax(vel)]) if len(live) else -1
+            pop = self.pop
+            where = (f"grain {culprit} (layer {pop.layer[culprit]}, group '{pop.group_names[pop.group[culprit]]}',"
+                     f" diameter {pop.diameter[culprit]:.4g} m)") if culprit >= 0 else "the container"
+            raise SimulationDiverged(
+                f"simulation diverged at step {self.timer.steps} (t = {d.time:.4f} s) at {where}: "
+                f"try a smaller timestep (--set solver.timestep={self.opts.timestep / 2:.3g}), more solver "
+                f"iterations (--set solver.iterations={2 * self.opts.iterations}) or preset 'accurate'")
+
+    # -- contacts -------------------------------------------------------------------------
+    def contacts(self) -> Contacts:
+        """Contacts with every grain awake (sleeping trees have none in MjData)."""
+        m, d = self.model, self.data
+        saved = m.opt.enableflags
+        m.opt.enableflags = saved & ~int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+        mujoco.mj_forward(m, d)
+        m.opt.enableflags = saved
+        n = d.ncon
+        pairs = np.zeros((n, 2), int)
+        points = np.zeros((n, 3))
+        normals = np.zeros((n, 3))
+        fn = np.zeros(n)
+        ft = np.zeros(n)
+        dist = np.zeros(n)
+        f6 = np.zeros(6)
+        for k in range(n):
+            c = d.contact[k]
+            pairs[k] = self.body_to_grain[m.geom_bodyid[c.geom[0]]], self.body_to_grain[m.geom_bodyid[c.geom[1]]]
+            points[k] = c.pos
+            normals[k] = c.frame[:3]
+            dist[k] = c.dist
+            mujoco.mj_contactForce(m, d, k, f6)
+            fn[k] = f6[0]
+            ft[k] = np.hypot(f6[1], f6[2])
+        keep = ~((pairs[:, 0] < 0) & (pairs[:, 1] < 0))
+        # put the grain first when a grain touches a wall or the lid
+        swap = (pairs[:, 0] < 0) & (pairs[:, 1] >= 0)
+        pairs[swap] = pairs[swap][:, ::-1]
+        normals[swap] *= -1
+        return Contacts(pairs[keep], points[keep], normals[keep], fn[keep], ft[keep], dist[keep])

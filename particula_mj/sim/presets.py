@@ -1,0 +1,131 @@
+"""Solver presets and the resolution of a spec's SolverSettings into concrete MuJoCo options.
+
+A preset fixes the *relative* choices (timestep as a fraction of the free-fall time over the
+smallest grain, contact stiffness as a multiple of the timestep, iterations, sleeping); the
+absolute values follow from the grains, so the same preset is equally safe for sand and for
+gravel. Figures behind the presets are in benchmarks/RESULTS.md (accuracy_cost).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..spec import SolverSettings
+
+
+@dataclass(frozen=True)
+class Preset:
+    """Relative solver choices.
+
+    Attributes:
+        dt_fraction: timestep = dt_fraction x sqrt(d_min / g), s.
+        solver, iterations, tolerance, cone: MuJoCo solver options.
+        solref_steps: contact time constant in timesteps (MuJoCo wants >= 2).
+        solimp_width: impedance transition width as a fraction of d_min.
+        sleep: island sleeping on.
+        sleep_fraction: sleep tolerance as a fraction of sqrt(g d_min).
+        settle_fraction: settle speed as a fraction of sqrt(g d_min).
+    """
+
+    dt_fraction: float
+    solver: str
+    iterations: int
+    tolerance: float
+    cone: str
+    solref_steps: float
+    solimp_width: float
+    sleep: bool
+    sleep_fraction: float
+    settle_fraction: float
+
+
+PRESETS: dict[str, Preset] = {
+    "fast": Preset(0.125, "CG", 30, 1e-6, "pyramidal", 2.0, 0.02, True, 0.05, 0.03),
+    "balanced": Preset(0.0625, "CG", 50, 1e-8, "pyramidal", 2.5, 0.01, True, 0.03, 0.02),
+    "accurate": Preset(0.03, "CG", 100, 1e-10, "pyramidal", 4.0, 0.005, True, 0.015, 0.01),
+}
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    """Concrete options for one run (SI units).
+
+    Attributes:
+        timestep: s.
+        solver: 'Newton', 'CG' or 'PGS'.
+        iterations: solver iterations.
+        tolerance: solver tolerance.
+        cone: 'pyramidal' or 'elliptic'.
+        solref_timeconst: contact time constant, s.
+        solimp: (dmin, dmax, width[m]).
+        sleep: island sleeping on.
+        sleep_tolerance: MuJoCo sleep tolerance (velocity scale, m/s).
+        settle_speed: m/s, a layer is at rest when every grain is slower.
+        max_layer_time: simulated s per layer before the run fails.
+        deposition_rate: grains per simulated s, or None (as fast as space allows).
+        drop_height: release height above the pile, in mean diameters.
+    """
+
+    timestep: float
+    solver: str
+    iterations: int
+    tolerance: float
+    cone: str
+    solref_timeconst: float
+    solimp: tuple[float, float, float]
+    sleep: bool
+    sleep_tolerance: float
+    settle_speed: float
+    max_layer_time: float
+    deposition_rate: float | None
+    drop_height: float
+
+    def to_dict(self) -> dict:
+        from dataclasses import asdict
+
+        return asdict(self)
+
+
+def resolve_solver(settings: SolverSettings, d_min: float, gravity: float = 9.81) -> SolverOptions:
+    """Fill every None in ``settings`` from its preset and the smallest grain.
+
+    Args:
+        settings: the spec's solver settings.
+        d_min: smallest grain diameter in the pack, m.
+        gravity: m/s^2.
+
+    Returns:
+        SolverOptions with the contact time constant kept >= 2 x timestep.
+    """
+    p = PRESETS[settings.preset]
+    t_free = math.sqrt(d_min / gravity)
+    v_scale = math.sqrt(gravity * d_min)
+    dt = settings.timestep if settings.timestep is not None else p.dt_fraction * t_free
+    solref = settings.solref_timeconst if settings.solref_timeconst is not None else p.solref_steps * dt
+    solref = max(solref, 2.0 * dt)
+    solimp = settings.solimp if settings.solimp is not None else (0.9, 0.95, p.solimp_width * d_min)
+    return SolverOptions(
+        timestep=dt,
+        solver=settings.solver or p.solver,
+        iterations=settings.iterations or p.iterations,
+        tolerance=settings.tolerance or p.tolerance,
+        cone=settings.cone or p.cone,
+        solref_timeconst=solref,
+        solimp=tuple(float(x) for x in solimp),
+        sleep=p.sleep if settings.sleep is None else settings.sleep,
+        sleep_tolerance=settings.sleep_tolerance or p.sleep_fraction * v_scale,
+        settle_speed=settings.settle_speed or p.settle_fraction * v_scale,
+        max_layer_time=settings.max_layer_time,
+        deposition_rate=settings.deposition_rate,
+        drop_height=settings.drop_height,
+    )
+
+
+def damping_ratio(restitution: float) -> float:
+    """Contact damping ratio giving a coefficient of restitution ``e`` for a linear
+    spring-damper contact: zeta = -ln e / sqrt(pi^2 + ln^2 e) (e = 0 -> 1, critical)."""
+    if restitution <= 0:
+        return 1.0
+    ln_e = math.log(restitution)
+    return -ln_e / math.sqrt(math.pi ** 2 + ln_e ** 2)
