@@ -1,0 +1,105 @@
+"""Pouring on the CPU: rest, containment, overlap, reproducibility, grading, layers."""
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+from scipy.stats import spearmanr
+
+from particula_mj import spec as S
+from particula_mj.sim.deposit import inside_container
+from particula_mj.sim.protocol import build_pack
+
+
+def sphere_spec(n=100, seed=3, **group):
+    return S.PackSpec(grain_count=n, seed=seed, layers=(S.Layer(groups=(S.GrainGroup(**group),)),))
+
+
+@pytest.fixture(scope="module")
+def small_pack():
+    return build_pack(sphere_spec())
+
+
+def test_small_pour_ends_at_rest_inside_without_deep_overlap(small_pack):
+    p = small_pack
+    prov = p.provenance
+    d_min = p.scale.min()
+    settle = prov["solver"]["settle_speed"]
+    assert prov["layers"][0]["max_speed"] < settle
+    # every centroid inside the walls and below the nominal top
+    r = p.bounding_radius()
+    assert inside_container(p.container, p.position, r).all()
+    assert (p.position[:, 2] <= p.container.size[2]).all()
+    assert (p.position[:, 2] >= r * 0.99).all()  # nothing sank through the floor
+    # overlap: deepest contact below 3 % of the smallest diameter
+    assert prov["max_penetration"] < 0.03 * d_min
+    # sphere-sphere overlap from the geometry agrees
+    from scipy.spatial import cKDTree
+    pairs = cKDTree(p.position).query_pairs(d_min * 1.01, output_type="ndarray")
+    gap = np.linalg.norm(p.position[pairs[:, 0]] - p.position[pairs[:, 1]], axis=1) - d_min
+    assert gap.min() > -0.03 * d_min
+    # supported: every grain touches something
+    assert prov["unsupported_grains"] == 0
+
+
+def test_same_seed_same_pack_and_other_seed_other_pack(small_pack):
+    again = build_pack(sphere_spec())
+    np.testing.assert_array_equal(again.position, small_pack.position)
+    np.testing.assert_array_equal(again.quaternion, small_pack.quaternion)
+    other = build_pack(sphere_spec(seed=4))
+    assert not np.allclose(other.position, small_pack.position)
+
+
+def test_fining_upward_puts_large_grains_low():
+    size = S.SizeDistribution(kind="uniform", low=0.006, high=0.014)
+    p = build_pack(sphere_spec(n=150, size=size, grading="fining_upward"))
+    rho, _ = spearmanr(p.scale, p.position[:, 2])
+    assert rho < -0.3
+    q = build_pack(sphere_spec(n=150, size=size, grading="coarsening_upward"))
+    rho_c, _ = spearmanr(q.scale, q.position[:, 2])
+    assert rho_c > 0.3
+
+
+def test_perlin_grains_pour_and_rest():
+    shape = S.GrainShape(kind="perlin", amplitude=0.4, unique_shapes=6)
+    p = build_pack(sphere_spec(n=60, shape=shape))
+    assert len(p.shapes) == 6 and set(np.unique(p.shape_id)) <= set(range(6))
+    assert p.provenance["max_penetration"] < 0.05 * p.scale.min()
+    assert p.provenance["layers"][0]["max_speed"] < p.provenance["solver"]["settle_speed"]
+    assert np.all(np.isfinite(p.position))
+
+
+def test_cemented_layer_is_static_and_disappeared_layer_is_gone():
+    layers = (S.Layer(name="base", proportion=1, cement=True),
+              S.Layer(name="ghost", proportion=1, disappear=True),
+              S.Layer(name="top", proportion=1))
+    spec = S.PackSpec(grain_count=90, seed=2, layers=layers)
+    p = build_pack(spec)
+    assert p.cemented.sum() == 30 and (p.cemented == (p.layer == 0)).all()
+    assert (~p.active == (p.layer == 1)).all()
+    model = mujoco.MjModel.from_xml_string(p.model_xml)
+    names = {model.body(i).name for i in range(model.nbody)}
+    assert not any(f"grain{i}" in names for i in np.flatnonzero(p.layer == 1))
+    # cemented grains have no joint: only the live layer's 30 free joints remain
+    assert model.njnt == 30
+    # the top layer rests on the cemented base: its grains sit higher on average
+    assert p.position[p.layer == 2, 2].mean() > p.position[p.layer == 0, 2].mean()
+
+
+def test_volume_proportions_give_equal_volumes():
+    small = S.GrainGroup(name="small", size=S.SizeDistribution(kind="constant", diameter=0.006))
+    large = S.GrainGroup(name="large", size=S.SizeDistribution(kind="constant", diameter=0.012))
+    spec = S.PackSpec(grain_count=180, proportions_by="volume", layers=(S.Layer(groups=(small, large)),))
+    from particula_mj.sim.population import plan_population
+    pop = plan_population(spec)
+    v = pop.volume
+    v_small, v_large = v[pop.group == 0].sum(), v[pop.group == 1].sum()
+    # counts are integers: equal volumes to within one large grain
+    assert abs(v_small - v_large) <= math.pi / 6 * 0.012 ** 3 * 1.01
+
+
+def test_too_small_container_is_refused():
+    spec = S.PackSpec(grain_count=10, container=S.Container(size=(0.01, 0.01, 0.1), auto_size=False))
+    with pytest.raises(S.SpecError, match="container.size"):
+        build_pack(spec)
