@@ -87,10 +87,11 @@ MAPPING: tuple[MappingEntry, ...] = (
     _E("Modify Scale Automatically", "container", "container.auto_size",
        "Unchanged: the size is scaled, proportions kept, to the expected bulk volume."),
     _E("Estimated Porosity", "container", "container.estimated_porosity", "Unchanged."),
-    _E("Buffer Length", "container", "container.buffer = 0",
-       "Particula's is a margin (Unity units) that shrinks the horizontal spawn area, while its "
-       "auto-sized container holds exactly the expected bulk volume; so container.buffer = 0 (no "
-       "head room). Our spawner keeps grains off the walls by their own radius; noted when > 0."),
+    _E("Buffer Length", "container", "-",
+       "Particula's is a margin (Unity units) that shrinks the horizontal spawn area; not transferred "
+       "(our spawner keeps grains off the walls by their own radius; noted when > 0). container.buffer "
+       "(head room above the expected pack) is the spec's default, argument buffer: Particula's container "
+       "has none and lets the pile rise above the rim, which particula_mj forbids."),
     _E("Background Color", "container", "-", "Display only."),
     # simulation
     _E("Fixed Delta Time", "simulation", "(shaking.frequency)",
@@ -436,7 +437,7 @@ def _particula_round(x: float) -> int:
 # -- the mapping ------------------------------------------------------------------------------
 
 def read_parameters(path: str | Path, *, length_scale: float = LENGTH_SCALE, seed: int = 0,
-                    max_shake_frequency: float = MAX_SHAKE_FREQUENCY,
+                    max_shake_frequency: float = MAX_SHAKE_FREQUENCY, buffer: float | None = None,
                     with_notes: bool = False) -> PackSpec | tuple[PackSpec, list[str]]:
     """Read a Particula ``Parameters.txt`` into a :class:`PackSpec`.
 
@@ -451,6 +452,10 @@ def read_parameters(path: str | Path, *, length_scale: float = LENGTH_SCALE, see
             container to a new random offset every physics step (100 Hz for Fixed Delta
             Time 0.01, 1000 Hz after Froude scaling at 1 cm); position actuators cannot
             follow that, so the frequency is capped and the amplitude kept.
+        buffer: ``container.buffer``, the share of the auto-sized container's height left
+            above the expected pack; None: the spec's default. Particula's own container has
+            none (0.0) and lets the pile rise above its rim; particula_mj requires every grain
+            inside, and small packs come out looser than Estimated Porosity (wall effects).
         with_notes: also return the notes.
 
     Returns:
@@ -467,6 +472,8 @@ def read_parameters(path: str | Path, *, length_scale: float = LENGTH_SCALE, see
         raise SpecError("parameters", str(path), "Particula parameter file not found")
     if not (isinstance(length_scale, (int, float)) and math.isfinite(length_scale) and length_scale > 0):
         raise SpecError("length_scale", length_scale, "must be a number > 0 (metres per Particula unit)")
+    if buffer is not None and not (isinstance(buffer, (int, float)) and 0 <= buffer < 1):
+        raise SpecError("buffer", buffer, "must be in [0, 1) (share of the container height left free)")
     p = _Params(path)
     notes = p.notes
     if "Notes" in p.entries:
@@ -498,13 +505,17 @@ def read_parameters(path: str | Path, *, length_scale: float = LENGTH_SCALE, see
     buffer_length = p.number("Buffer Length", 0.0, minimum=0)
     if buffer_length > 0:
         notes.append(f"{p.where('Buffer Length')}: Buffer Length = {buffer_length:g} units is Particula's "
-                     "horizontal spawn margin; not transferred (container.buffer = 0, as Particula's "
-                     "auto-sized container holds exactly the expected bulk volume)")
+                     "horizontal spawn margin; not transferred")
+    head_room = Container().buffer if buffer is None else buffer
+    if p.boolean("Modify Scale Automatically", False):
+        notes.append(f"{p.where('Modify Scale Automatically')}: Particula's auto-sized container holds "
+                     f"exactly the expected bulk volume; container.buffer = {head_room:g} leaves that share of "
+                     "its height free, since every grain must end inside the container")
     container = _build(p, Container, {"kind": "Container Type", "size": "Container Scale",
                                       "estimated_porosity": "Estimated Porosity",
                                       "friction": "Container Dynamic Friction"}, kind=kind, size=size,
                        auto_size=p.boolean("Modify Scale Automatically", False),
-                       estimated_porosity=p.number("Estimated Porosity", 0.3), buffer=0.0,
+                       estimated_porosity=p.number("Estimated Porosity", 0.3), buffer=head_room,
                        friction=wall_friction, open_top=True)
 
     # simulation parameters: notes only
@@ -750,7 +761,7 @@ def convert(parameters_path: str | Path, toml_path: str | Path, **kwargs) -> lis
     Args:
         parameters_path: the Particula ``Parameters.txt``.
         toml_path: the spec file to write.
-        **kwargs: ``length_scale``, ``seed``, ``max_shake_frequency`` (see
+        **kwargs: ``length_scale``, ``seed``, ``max_shake_frequency``, ``buffer`` (see
             :func:`read_parameters`).
 
     Returns:

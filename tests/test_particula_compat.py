@@ -68,7 +68,8 @@ def test_example_details():
     assert big.shape.sizing == "volume"
     hello = read_parameters(EXAMPLES / "Parameters_01_HelloWorld.txt")
     assert hello.protocol == "loose" and hello.layers[0].shake == "none"
-    assert hello.container.buffer == 0.0 and not hello.lid.enabled
+    assert hello.container.buffer == S.Container().buffer and not hello.lid.enabled
+    assert read_parameters(EXAMPLES / "Parameters_01_HelloWorld.txt", buffer=0.0).container.buffer == 0.0
 
 
 def test_misspelled_keys_are_read_and_noted():
