@@ -8,7 +8,8 @@ Only what a scene calls for is compiled:
 * no lid -> no lid body; a lid -> one body on a vertical slide joint with one actuator
   (a force motor for a prescribed pressure, or a position servo for a prescribed height);
 * frictionless grains -> condim 1 contacts; cemented grains -> static geoms (no joint,
-  welded to the world, so they never collide with the container or each other);
+  welded to the world, or to the container when it shakes, so they never collide with the
+  container or each other);
 * grains not yet released are "parked": no collisions, gravity compensated, asleep.
 
 Grain ``i`` is body ``grain{i}`` with a free joint ``grain{i}``; its geoms are
@@ -95,26 +96,27 @@ def new_scene(pop: Population, opts: SolverOptions, gravity: float, shaking: Sha
     s.compiler.degree = False
     _add_container(s, pop.container, layout, opts, shaking)
     if lid is not None:
-        _add_lid(s, pop.container, layout, opts, lid)
+        _add_lid(s, pop.container, layout, opts, lid, gravity)
     return s
 
 
 def _wall_geoms(c: ContainerGeometry, height: float):
-    """(type, size, pos, euler) of the floor and walls of container ``c``."""
+    """(type, size, pos, quat) of the floor and walls of container ``c``."""
     t = c.wall_thickness
     x, y = c.size[0] / 2, c.size[1] / 2
-    out = [(GEOM.mjGEOM_BOX, (x + t, y + t, t / 2), (0, 0, -t / 2), (0, 0, 0))]
+    out = [(GEOM.mjGEOM_BOX, (x + t, y + t, t / 2), (0, 0, -t / 2), (1, 0, 0, 0))]
     hz = height / 2
     if c.kind == "box":
-        out += [(GEOM.mjGEOM_BOX, (t / 2, y + t, hz), (sx * (x + t / 2), 0, hz), (0, 0, 0)) for sx in (-1, 1)]
-        out += [(GEOM.mjGEOM_BOX, (x + t, t / 2, hz), (0, sy * (y + t / 2), hz), (0, 0, 0)) for sy in (-1, 1)]
+        out += [(GEOM.mjGEOM_BOX, (t / 2, y + t, hz), (sx * (x + t / 2), 0, hz), (1, 0, 0, 0)) for sx in (-1, 1)]
+        out += [(GEOM.mjGEOM_BOX, (x + t, t / 2, hz), (0, sy * (y + t / 2), hz), (1, 0, 0, 0)) for sy in (-1, 1)]
     else:
         r = x
         half_w = (r + t) * math.tan(math.pi / CYLINDER_SEGMENTS) * 1.02
         for k in range(CYLINDER_SEGMENTS):
             a = 2 * math.pi * k / CYLINDER_SEGMENTS
             out.append((GEOM.mjGEOM_BOX, (t / 2, half_w, hz),
-                        ((r + t / 2) * math.cos(a), (r + t / 2) * math.sin(a), hz), (0, 0, a)))
+                        ((r + t / 2) * math.cos(a), (r + t / 2) * math.sin(a), hz),
+                        (math.cos(a / 2), 0, 0, math.sin(a / 2))))
     return out
 
 
@@ -135,29 +137,56 @@ def _add_container(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, 
         for name, jtype, axis in axes:
             parent.add_joint(name=name, type=jtype, axis=list(axis), pos=[0, 0, 0])
     friction = c.friction
-    for k, (gtype, size, pos, euler) in enumerate(_wall_geoms(c, layout.wall_height)):
-        g = parent.add_geom(name=f"wall{k}", type=gtype, size=list(size), pos=list(pos),
+    for k, (gtype, size, pos, quat) in enumerate(_wall_geoms(c, layout.wall_height)):
+        g = parent.add_geom(name=f"wall{k}", type=gtype, size=list(size), pos=list(pos), quat=list(quat),
                             friction=[friction, 0.005, 0.0001], condim=1 if friction == 0 else 3,
                             solref=[opts.solref_timeconst, 1.0], solimp=list(opts.solimp) + [0.5, 2.0],
                             rgba=[0.6, 0.6, 0.65, 0.3])
-        g.alt.euler = list(euler)
         if shaking is not None:
             g.density = 5000.0
 
 
-def add_shaker_actuators(s: mujoco.MjSpec, kp: float, kv: float) -> None:
-    """Position servos on every container joint (called by the shaking protocol)."""
+def add_shaker_actuators(s: mujoco.MjSpec, kp: float | dict[str, float], kv: float | dict[str, float],
+                         act_range: dict[str, float] | None = None) -> None:
+    """Position servos on every container joint (called by the shaking protocol).
+
+    Each servo has integrator dynamics: its ctrl is the target's velocity (m/s or rad/s)
+    and its activation the target position, which MuJoCo therefore ramps linearly at every
+    step between the random targets the shaker sets; the force is
+    ``kp (act - q) - kv qdot``.
+
+    Args:
+        s: the scene (with a 'container' body).
+        kp, kv: stiffness (N/m or N m/rad) and damping (N s/m or N m s/rad), one value for
+            every joint or one per joint name.
+        act_range: per joint name, the largest allowed |target| (m or rad); None: unlimited.
+    """
     for j in s.joints:
         if j.name.startswith("container_"):
-            s.add_actuator(name=f"act_{j.name}", target=j.name, trntype=mujoco.mjtTrn.mjTRN_JOINT,
-                           gainprm=[kp] + [0] * 9, biasprm=[0, -kp, -kv] + [0] * 7,
-                           biastype=mujoco.mjtBias.mjBIAS_AFFINE)
+            p = kp[j.name] if isinstance(kp, dict) else kp
+            v = kv[j.name] if isinstance(kv, dict) else kv
+            a = s.add_actuator(name=f"act_{j.name}", target=j.name, trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                               dyntype=mujoco.mjtDyn.mjDYN_INTEGRATOR,
+                               gainprm=[p] + [0] * 9, biasprm=[0, -p, -v] + [0] * 7,
+                               biastype=mujoco.mjtBias.mjBIAS_AFFINE)
+            if act_range is not None and j.name in act_range:
+                a.actlimited = mujoco.mjtLimited.mjLIMITED_TRUE
+                a.actrange = [-act_range[j.name], act_range[j.name]]
 
 
-def _add_lid(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, opts: SolverOptions, lid: Lid) -> None:
+def lid_mass(lid: Lid, area: float, gravity: float) -> float:
+    """The lid's mass, kg: ``lid.mass``, or a weight of 1 % of pressure x area."""
+    return float(lid.mass) if lid.mass is not None else 0.01 * lid.pressure * area / gravity
+
+
+def _add_lid(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, opts: SolverOptions, lid: Lid,
+             gravity: float) -> None:
     gap = LID_GAP_FRACTION * min(c.size[0], c.size[1])
     th = layout.lid_thickness
     body = s.worldbody.add_body(name="lid", pos=[0, 0, layout.lid_park_height + th / 2])
+    # weight compensated: the actuator alone sets the force on the pack, and the parked lid
+    # floats with zero actuator force
+    body.gravcomp = 1.0
     body.add_joint(name="lid", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1], damping=0.0)
     if c.kind == "cylinder":
         gtype, size = GEOM.mjGEOM_CYLINDER, [c.size[0] / 2 - gap, th / 2, 0]
@@ -166,7 +195,7 @@ def _add_lid(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, opts: 
     g = body.add_geom(name="lid", type=gtype, size=size, friction=[c.friction, 0.005, 0.0001],
                       condim=1 if c.friction == 0 else 3, solref=[opts.solref_timeconst, 1.0],
                       solimp=list(opts.solimp) + [0.5, 2.0], rgba=[0.8, 0.3, 0.2, 0.4])
-    g.density = 1000.0
+    g.mass = lid_mass(lid, layout.lid_area, gravity)
     # one actuator: gain/bias switched at run time between hold (servo) and press (motor)
     s.add_actuator(name="lid", target="lid", trntype=mujoco.mjtTrn.mjTRN_JOINT,
                    gainprm=[1.0] + [0] * 9, biasprm=[0] * 10, biastype=mujoco.mjtBias.mjBIAS_AFFINE)
@@ -223,20 +252,51 @@ def set_released_in_spec(s: mujoco.MjSpec, indices: np.ndarray) -> None:
             g.conaffinity = 1
 
 
-def cement_grains(s: mujoco.MjSpec, indices: np.ndarray, qpos: np.ndarray) -> None:
+_GEOM_FIELDS = ("type", "size", "pos", "quat", "meshname", "friction", "condim", "solref", "solimp", "solmix",
+                "margin", "gap", "priority", "mass", "density", "contype", "conaffinity", "rgba", "group")
+
+
+def cement_grains(s: mujoco.MjSpec, indices: np.ndarray, qpos: np.ndarray,
+                  container_pose: tuple[np.ndarray, np.ndarray] | None = None) -> None:
     """Turn grains into static geometry at their current poses.
+
+    Without a shaker they are welded to the world. With one (a 'container' body), they are
+    welded to the container, so they move with its walls while later layers are shaken.
 
     Args:
         s: the scene.
         indices: (k,) grain ids.
-        qpos: (k, 7) their free-joint positions (x, y, z, qw, qx, qy, qz).
+        qpos: (k, 7) their free-joint positions (x, y, z, qw, qx, qy, qz), world frame.
+        container_pose: the container body's current world position (3,) and quaternion
+            (4,); None: its rest pose (the world frame).
     """
+    container = s.body("container")
     for i, q in zip(indices, qpos):
-        body = s.body(f"grain{int(i)}")
-        s.delete(s.joint(f"grain{int(i)}"))
-        body.pos = q[:3].tolist()
-        body.quat = q[3:7].tolist()
-        body.gravcomp = 0.0
+        name = f"grain{int(i)}"
+        body = s.body(name)
+        if container is None:
+            s.delete(s.joint(name))
+            body.pos = q[:3].tolist()
+            body.quat = q[3:7].tolist()
+            body.gravcomp = 0.0
+            continue
+        pos, quat = np.asarray(q[:3], float), np.asarray(q[3:7], float)
+        if container_pose is not None:
+            cpos, cquat = (np.asarray(v, float) for v in container_pose)
+            inv = np.zeros(4)
+            mujoco.mju_negQuat(inv, cquat)
+            local = np.zeros(3)
+            mujoco.mju_rotVecQuat(local, pos - cpos, inv)
+            lq = np.zeros(4)
+            mujoco.mju_mulQuat(lq, inv, quat)
+            pos, quat = local, lq
+        geoms = [{f: getattr(g, f) for f in _GEOM_FIELDS} | {"name": g.name} for g in body.geoms]
+        s.delete(body)
+        new = container.add_body(name=name, pos=pos.tolist(), quat=quat.tolist())
+        for attrs in geoms:
+            g = new.add_geom(name=attrs.pop("name"))
+            for f, v in attrs.items():
+                setattr(g, f, v)
 
 
 def remove_grains(s: mujoco.MjSpec, indices: np.ndarray) -> None:

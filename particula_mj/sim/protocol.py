@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import mujoco
 import numpy as np
@@ -147,10 +147,26 @@ def _shape_table(pop: Population) -> dict[str, np.ndarray]:
     return {"area": np.array([m.area for m in ms]), "sphericity": np.array([m.sphericity for m in ms])}
 
 
+def container_as_filled(spec: PackSpec, sim: Simulation, poses: np.ndarray) -> tuple:
+    """The container as reported: an auto-sized container whose pile rose above the estimated
+    height is reported up to the pile's top (the simulated walls are taller), with a note."""
+    c = sim.pop.container
+    active = sim.status != 4
+    top = float(np.max(poses[active, 2] + sim.pop.radius[active])) if active.any() else 0.0
+    if spec.container.auto_size and top > c.size[2]:
+        note = (f"auto-sized container height raised from {c.size[2]:.4g} m to the pile top {top:.4g} m "
+                f"(estimated_porosity {spec.container.estimated_porosity} was too low for this pack)")
+        return replace(c, size=(c.size[0], c.size[1], top)), note
+    return c, None
+
+
 def assemble_pack(spec: PackSpec, sim: Simulation, provenance: dict, lid: LidState | None) -> Pack:
     """Collect the final state into a Pack."""
     pop = sim.pop
     poses = sim.poses()
+    container, note = container_as_filled(spec, sim, poses)
+    if note:
+        provenance.setdefault("notes", []).append(note)
     table = _shape_table(pop)
     volume = pop.volume
     contacts = sim.contacts()
@@ -160,7 +176,7 @@ def assemble_pack(spec: PackSpec, sim: Simulation, provenance: dict, lid: LidSta
         group=pop.group.copy(), group_names=pop.group_names, density=pop.density.copy(), volume=volume,
         area=table["area"][pop.shape_id] * pop.diameter ** 2, sphericity=table["sphericity"][pop.shape_id],
         equivalent_diameter=np.cbrt(6 * volume / math.pi), mass=pop.density * volume,
-        active=sim.status != 4, cemented=sim.status == 3, contacts=contacts, container=pop.container,
+        active=sim.status != 4, cemented=sim.status == 3, contacts=contacts, container=container,
         lid=lid, model_xml=sim.spec.to_xml(), provenance=provenance)
 
 
@@ -210,7 +226,7 @@ def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
     layout = builder.scene_layout(pop, opts.drop_height, needs_lid)
     mjs = builder.new_scene(pop, opts, spec.gravity, spec.shaking if needs_shaker else None,
                             spec.lid if needs_lid else None, layout)
-    shaker = compaction.Shaker.attach(mjs, spec.shaking, pop, opts) if needs_shaker else None
+    shaker = compaction.Shaker.attach(mjs, spec.shaking, pop, opts, spec.seed) if needs_shaker else None
     sim = Simulation(pop, opts, mjs, layout)
     if shaker is not None:
         shaker.bind(sim)

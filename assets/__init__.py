@@ -1,0 +1,1 @@
+"""Built-in assets: default scenes (TOML) and example meshes (installed as particula_mj.assets)."""
