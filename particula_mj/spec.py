@@ -276,7 +276,8 @@ class Container:
             volume, total grain volume / (1 - estimated_porosity), fills the container up to
             (1 - buffer) of its height, as Particula's "Modify Scale Automatically".
         estimated_porosity: porosity used by auto sizing.
-        buffer: fraction of the height left above the expected pack (Particula's buffer).
+        buffer: fraction of the height left above the expected pack (head room; not Particula's
+            Buffer Length, which narrows the release area).
         friction: wall friction coefficient.
         open_top: no lid unless PackSpec.lid asks for one; False forbids a lid.
     """

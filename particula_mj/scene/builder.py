@@ -33,6 +33,7 @@ GEOM = mujoco.mjtGeom
 _PRIMITIVE = {"sphere": GEOM.mjGEOM_SPHERE, "ellipsoid": GEOM.mjGEOM_ELLIPSOID,
               "box": GEOM.mjGEOM_BOX, "cylinder": GEOM.mjGEOM_CYLINDER}
 CYLINDER_SEGMENTS = 48
+"""Wall segments approximating a cylinder (its inscribed circle is the inner wall)."""
 LID_THICKNESS_FRACTION = 0.05
 LID_GAP_FRACTION = 0.01
 
@@ -94,6 +95,8 @@ def new_scene(pop: Population, opts: SolverOptions, gravity: float, shaking: Sha
         o.enableflags |= mujoco.mjtEnableBit.mjENBL_SLEEP
         o.sleep_tolerance = opts.sleep_tolerance
     s.compiler.degree = False
+    # MuJoCo's arena (contacts, constraints) must hold a whole pile: ~64 KiB per grain
+    s.memory = max(64 << 20, pop.n * (64 << 10))
     _add_container(s, pop.container, layout, opts, shaking)
     if lid is not None:
         _add_lid(s, pop.container, layout, opts, lid, gravity)
@@ -126,6 +129,9 @@ def _add_container(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, 
     if shaking is not None:
         parent = s.worldbody.add_body(name="container", pos=[0, 0, 0])
         parent.gravcomp = 1.0
+        # an actuated tree never sleeps by default, and keeps every grain it touches awake;
+        # allowed, the resting container and pack sleep (the shaker turns sleeping off)
+        parent.sleep = mujoco.mjtSleepPolicy.mjSLEEP_ALLOWED
         axes = []
         if shaking.translational:
             axes += [("container_x", mujoco.mjtJoint.mjJNT_SLIDE, (1, 0, 0)),

@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..grains.distributions import sample_diameters, split_counts
+from ..grains.distributions import moment, sample_diameters, split_counts
 from ..grains.grain import Grain
 from ..grains.metrics import grain_metrics
 from ..grains.shapes import make_grain
@@ -153,8 +153,7 @@ def plan_population(spec: PackSpec, rng: np.random.Generator | None = None) -> P
     d3: dict[tuple[int, int], float] = {}
     for li, layer in enumerate(spec.layers):
         for gi, group in enumerate(layer.groups):
-            probe = sample_diameters(group.size, 4000, np.random.default_rng(size_rng.integers(2**63)))
-            d3[(li, gi)] = float(np.mean(probe ** 3))
+            d3[(li, gi)] = moment(group.size, 3)
             est = max(1, math.ceil(spec.grain_count * layer.proportion))
             libs[(li, gi)] = _unit_shapes(group, est, shape_rng)
             vols[(li, gi)] = float(np.mean([grain_metrics(g).volume for g in libs[(li, gi)]]))
@@ -174,7 +173,10 @@ def plan_population(spec: PackSpec, rng: np.random.Generator | None = None) -> P
             first = len(shapes)
             shapes.extend(lib)
             diam = sample_diameters(group.size, n, size_rng) if n else np.zeros(0)
-            sid = first + (order_rng.integers(0, len(lib), size=n) if len(lib) > 1 else np.zeros(n, int))
+            if group.shape.unique_shapes == 0 and len(lib) >= n:
+                sid = first + np.arange(n)  # one shape per grain
+            else:
+                sid = first + (order_rng.integers(0, len(lib), size=n) if len(lib) > 1 else np.zeros(n, int))
             order = _grading_order(group.grading, diam, order_rng)
             # fractional positions interleave the groups of a layer evenly
             pos = (np.arange(n) + order_rng.random(n)) / max(n, 1)
