@@ -1,0 +1,331 @@
+"""Voxel images of a pack: pore/solid array and grain-label array, saved as .npy, HDF5 or TIFF.
+
+Conventions (also written into every file's metadata):
+
+* **pore image**: boolean, ``True`` = pore, ``False`` = solid (PoreSpy's convention, so
+  ``porespy.metrics.porosity(im)`` works directly). Voxels outside a cylindrical container
+  (inside its bounding box) are solid, as the container wall would be.
+* **label image**: int32, ``0`` = pore, ``k >= 1`` = grain index ``k - 1`` (the row in the
+  pack's grain table), ``-1`` = outside the container (cylinders). Where two grains overlap
+  the higher grain index wins.
+* **axes**: arrays are indexed ``[ix, iy, iz]`` (x, y, z) in memory, ``.npy`` and HDF5;
+  TIFF stacks are written ``[iz, iy, ix]`` (one page per horizontal slice, bottom first, as
+  ImageJ/Fiji and most viewers expect) and :func:`load_voxels` turns them back.
+* **geometry**: voxel ``(i, j, k)`` is the cube of edge ``voxel_size`` (m) whose lower
+  corner is ``origin + (i, j, k) * voxel_size``; it is solid iff its centre lies inside a
+  grain as MuJoCo collided it (see :mod:`particula_mj.analysis.raster`).
+
+Each grain is rasterised only inside its bounding box, so memory is the output arrays
+(1 byte per voxel, + 4 with labels) and nothing per grain over the whole domain; a grid
+that would need more than ``max_bytes`` raises a ValueError naming the resolution.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..analysis.porosity import DEFAULT_MAX_BYTES, mean_diameter, top_surface
+from ..analysis.raster import Grid, check_memory, pack_solids, rasterize
+
+PORE_CONVENTION = "True (1) = pore, False (0) = solid (PoreSpy convention)"
+LABEL_CONVENTION = "0 = pore, k >= 1 = grain index k - 1, -1 = outside the container"
+FORMATS = {".npy": "npy", ".h5": "hdf5", ".hdf5": "hdf5", ".tif": "tiff", ".tiff": "tiff"}
+
+
+@dataclass(frozen=True, eq=False)
+class VoxelImage:
+    """A voxel image of a pack.
+
+    Attributes:
+        pore: (nx, ny, nz) bool, True = pore.
+        labels: (nx, ny, nz) int32 grain labels (see module docstring) or None.
+        voxel_size: voxel edge, m.
+        origin: (3,) lower corner of voxel (0, 0, 0), m.
+        meta: extra metadata (mean diameter, voxels per diameter, offset, ...).
+    """
+
+    pore: np.ndarray
+    labels: np.ndarray | None
+    voxel_size: float
+    origin: tuple[float, float, float]
+    meta: dict
+
+    @property
+    def shape(self) -> tuple[int, int, int]:
+        return tuple(self.pore.shape)
+
+    @property
+    def porosity(self) -> float:
+        """Pore fraction of the voxels inside the container."""
+        if self.labels is not None:
+            inside = self.labels >= 0
+            return float(np.count_nonzero(self.pore & inside) / max(np.count_nonzero(inside), 1))
+        return float(np.count_nonzero(self.pore) / self.pore.size)
+
+    def grain_voxel_counts(self, n: int | None = None) -> np.ndarray:
+        """(n,) voxels per grain index, from the label image (needs labels)."""
+        if self.labels is None:
+            raise ValueError("this VoxelImage has no label image (voxelize with labels=True)")
+        lab = self.labels[self.labels > 0].ravel()
+        counts = np.bincount(lab - 1, minlength=n or 0)
+        return counts if n is None else counts[:n]
+
+    def metadata(self) -> dict:
+        return {
+            "voxel_size": self.voxel_size, "units": "m", "origin": list(self.origin),
+            "shape": list(self.shape), "pore_convention": PORE_CONVENTION,
+            "label_convention": LABEL_CONVENTION, "porosity": self.porosity, **self.meta,
+        }
+
+
+def _resolution(pack, voxels_per_diameter, voxel_size) -> tuple[float, float, float]:
+    d = mean_diameter(pack)
+    if voxels_per_diameter is not None and voxel_size is not None:
+        raise ValueError("give either voxels_per_diameter or voxel_size, not both")
+    if voxel_size is None:
+        vpd = 20.0 if voxels_per_diameter is None else float(voxels_per_diameter)
+        if not vpd > 0:
+            raise ValueError(f"voxels_per_diameter = {voxels_per_diameter!r}: must be > 0")
+        return d / vpd, vpd, d
+    h = float(voxel_size)
+    if not h > 0:
+        raise ValueError(f"voxel_size = {voxel_size!r}: must be > 0 (m)")
+    return h, d / h, d
+
+
+def _bounds(pack, solids, crop: str):
+    c = pack.container
+    if c.kind == "cylinder":
+        hx = hy = c.size[0] / 2
+    else:
+        hx, hy = c.size[0] / 2, c.size[1] / 2
+    if crop == "grains":
+        z1 = float(solids.upper[:, 2].max()) if solids.n else c.size[2]
+    elif crop == "top":
+        z1 = top_surface(pack)
+    elif crop == "container":
+        z1 = c.size[2]
+    else:
+        raise ValueError(f"crop = {crop!r}: must be 'grains', 'top' or 'container'")
+    return np.array([-hx, -hy, 0.0]), np.array([hx, hy, z1])
+
+
+def voxelize(pack, voxels_per_diameter: float | None = None, voxel_size: float | None = None, *,
+             bounds=None, crop: str = "grains", labels: bool = True, offset=None, seed: int | None = None,
+             include_inactive: bool = False, max_bytes: float = DEFAULT_MAX_BYTES) -> VoxelImage:
+    """Rasterise a pack into a pore image (and a label image).
+
+    Args:
+        pack: the pack.
+        voxels_per_diameter: voxels per mean (volume-equivalent) diameter (default 20).
+        voxel_size: voxel edge in m instead.
+        bounds: ``(lower, upper)`` corners of the imaged box, m; default the container's
+            footprint from the floor up to ``crop``.
+        crop: top of the default box: 'grains' (highest grain top), 'top' (the pack's top
+            surface, :func:`~particula_mj.analysis.porosity.top_surface`) or 'container'.
+        labels: also build the label image (4 more bytes per voxel).
+        offset: (3,) fractions in [0, 1) placing the first voxel centre at
+            ``lower + offset * voxel_size``; default 0.5 (voxels tile the box); 'random'
+            draws it (unbiased volume counts, for bias checks over several images).
+        seed: seed for ``offset='random'``.
+        include_inactive: also rasterise grains of disappeared layers.
+        max_bytes: memory cap for the output arrays, bytes.
+
+    Returns:
+        The :class:`VoxelImage`.
+
+    Raises:
+        ValueError: bad arguments, or the grid needs more memory than ``max_bytes``.
+    """
+    h, vpd, d = _resolution(pack, voxels_per_diameter, voxel_size)
+    solids = pack_solids(pack, include_inactive=include_inactive)
+    if bounds is None:
+        lower, upper = _bounds(pack, solids, crop)
+    else:
+        lower, upper = (np.asarray(b, float) for b in bounds)
+        if lower.shape != (3,) or upper.shape != (3,) or not (upper > lower).all():
+            raise ValueError(f"bounds = {bounds!r}: need (lower, upper) corners with upper > lower")
+    if isinstance(offset, str):
+        if offset != "random":
+            raise ValueError(f"offset = {offset!r}: must be 'random', None or three fractions in [0, 1)")
+        off = np.random.default_rng(seed).random(3)
+    else:
+        off = np.full(3, 0.5) if offset is None else np.broadcast_to(np.asarray(offset, float), (3,))
+        if ((off < 0) | (off >= 1)).any():
+            raise ValueError(f"offset = {offset!r}: fractions must lie in [0, 1)")
+    grid = Grid.covering(lower, upper, h, off)
+    check_memory(grid, 1 + (4 if labels else 0), max_bytes, "voxel image", vpd)
+    if labels:
+        lab = np.zeros(grid.shape, np.int32)
+        rasterize(solids, grid, labels=lab)
+        solid = lab > 0
+    else:
+        lab = None
+        solid = np.zeros(grid.shape, bool)
+        rasterize(solids, grid, solid=solid)
+    if pack.container.kind == "cylinder":
+        x, y = grid.centres(0), grid.centres(1)
+        out = x[:, None] ** 2 + y[None, :] ** 2 > (pack.container.size[0] / 2) ** 2
+        solid[out] = True
+        if lab is not None:
+            lab[out] = -1
+    meta = {"mean_diameter": d, "voxels_per_diameter": vpd, "offset": [float(v) for v in off],
+            "container": pack.container.kind, "n_grains": int(solids.n),
+            "geometry": "MuJoCo collision solids (primitives or convex parts), voxel centres sampled"}
+    return VoxelImage(~solid, lab, h, tuple(float(v) for v in grid.origin), meta)
+
+
+def _format(path: Path, fmt: str | None) -> str:
+    if fmt is not None:
+        if fmt not in ("npy", "hdf5", "tiff"):
+            raise ValueError(f"fmt = {fmt!r}: must be 'npy', 'hdf5' or 'tiff'")
+        return fmt
+    if path.suffix.lower() not in FORMATS:
+        raise ValueError(f"{str(path)!r}: unknown voxel format {path.suffix!r}; use one of "
+                         + ", ".join(FORMATS))
+    return FORMATS[path.suffix.lower()]
+
+
+def _sibling(path: Path, tag: str, suffix: str | None = None) -> Path:
+    return path.with_name(f"{path.stem}{tag}{suffix or path.suffix}")
+
+
+def save_voxels(image: VoxelImage, path: str | Path, fmt: str | None = None, dataset: str = "voxels",
+                compression: str | None = "gzip") -> list[Path]:
+    """Write a voxel image.
+
+    * ``.npy``: ``<stem>.npy`` (pore, bool), ``<stem>_labels.npy`` (int32), ``<stem>.json``.
+    * ``.tif``/``.tiff``: ``<stem>.tif`` (pore, uint8 0/1, pages = z slices),
+      ``<stem>_labels.tif`` (int32), ``<stem>.json``.
+    * ``.h5``/``.hdf5``: group ``dataset`` with datasets ``pore`` (bool) and ``labels``,
+      metadata as group attributes; the file is opened in append mode, so the image can go
+      into an existing pack file (an existing group of that name is replaced).
+
+    Args:
+        image: the image.
+        path: output path; its suffix picks the format unless ``fmt`` is given.
+        fmt: 'npy', 'hdf5' or 'tiff'.
+        dataset: HDF5 group name.
+        compression: HDF5 compression filter (None for none).
+
+    Returns:
+        The files written.
+    """
+    path = Path(path)
+    fmt = _format(path, fmt)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    meta = image.metadata()
+    written = []
+    if fmt == "hdf5":
+        import h5py
+
+        with h5py.File(path, "a") as f:
+            if dataset in f:
+                del f[dataset]
+            g = f.create_group(dataset)
+            g.create_dataset("pore", data=image.pore, compression=compression)
+            if image.labels is not None:
+                g.create_dataset("labels", data=image.labels, compression=compression)
+            for k, v in meta.items():
+                g.attrs[k] = json.dumps(v) if isinstance(v, (dict, list)) else v
+            g.attrs["axes"] = "XYZ"
+        return [path]
+    files = {"pore": path.name}
+    if fmt == "npy":
+        np.save(path, image.pore)
+        written.append(path)
+        if image.labels is not None:
+            lp = _sibling(path, "_labels")
+            np.save(lp, image.labels)
+            written.append(lp)
+            files["labels"] = lp.name
+        axes = "XYZ"
+    else:
+        try:
+            import tifffile
+        except ImportError as exc:  # optional dependency
+            raise ImportError("writing TIFF stacks needs tifffile (pip install tifffile)") from exc
+        tifffile.imwrite(path, np.ascontiguousarray(image.pore.transpose(2, 1, 0)).astype(np.uint8),
+                         photometric="minisblack", metadata={"axes": "ZYX"})
+        written.append(path)
+        if image.labels is not None:
+            lp = _sibling(path, "_labels")
+            tifffile.imwrite(lp, np.ascontiguousarray(image.labels.transpose(2, 1, 0)),
+                             photometric="minisblack", metadata={"axes": "ZYX"})
+            written.append(lp)
+            files["labels"] = lp.name
+        axes = "ZYX"
+    side = _sibling(path, "", ".json")
+    side.write_text(json.dumps({**meta, "axes": axes, "files": files}, indent=2))
+    written.append(side)
+    return written
+
+
+def export_voxels(pack, path: str | Path, voxels_per_diameter: float | None = None,
+                  voxel_size: float | None = None, *, labels: bool = True, fmt: str | None = None,
+                  dataset: str = "voxels", **kwargs) -> list[Path]:
+    """Voxelise a pack and write the image (``particula-mj export ... voxels``).
+
+    Args:
+        pack: the pack.
+        path: output file (.npy, .h5/.hdf5, .tif/.tiff); see :func:`save_voxels`.
+        voxels_per_diameter, voxel_size, labels: see :func:`voxelize`.
+        fmt: format override.
+        dataset: HDF5 group name.
+        **kwargs: more :func:`voxelize` options (bounds, crop, offset, seed, max_bytes).
+
+    Returns:
+        The files written.
+    """
+    _format(Path(path), fmt)  # fail on a bad suffix before the work
+    image = voxelize(pack, voxels_per_diameter, voxel_size, labels=labels, **kwargs)
+    return save_voxels(image, path, fmt=fmt, dataset=dataset)
+
+
+def load_voxels(path: str | Path, dataset: str = "voxels") -> VoxelImage:
+    """Read an image written by :func:`save_voxels` (axes back to x, y, z).
+
+    Raises:
+        FileNotFoundError: no such file.
+        ValueError: the file holds no voxel image of this format.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"voxel file {str(path)!r} not found")
+    fmt = _format(path, None)
+    if fmt == "hdf5":
+        import h5py
+
+        with h5py.File(path, "r") as f:
+            if dataset not in f or "pore" not in f[dataset]:
+                raise ValueError(f"{str(path)!r} has no voxel image group {dataset!r}")
+            g = f[dataset]
+            meta = {k: (json.loads(v) if isinstance(v, str) and v[:1] in "[{" else v) for k, v in g.attrs.items()}
+            pore = g["pore"][()]
+            lab = g["labels"][()] if "labels" in g else None
+    else:
+        side = _sibling(path, "", ".json")
+        if not side.is_file():
+            raise ValueError(f"{str(path)!r}: sidecar {side.name!r} with the voxel size is missing")
+        meta = json.loads(side.read_text())
+        lp = path.with_name(meta.get("files", {}).get("labels", "")) if "labels" in meta.get("files", {}) else None
+        if fmt == "npy":
+            pore = np.load(path)
+            lab = np.load(lp) if lp else None
+        else:
+            import tifffile
+
+            pore = tifffile.imread(path).transpose(2, 1, 0).astype(bool)
+            lab = tifffile.imread(lp).transpose(2, 1, 0) if lp else None
+    extra = {k: v for k, v in meta.items() if k not in ("voxel_size", "origin", "shape", "units", "files", "axes",
+                                                        "pore_convention", "label_convention", "porosity")}
+    return VoxelImage(np.asarray(pore, bool), None if lab is None else np.asarray(lab, np.int32),
+                      float(meta["voxel_size"]), tuple(float(v) for v in meta["origin"]), extra)
+
+
+__all__ = ["PORE_CONVENTION", "LABEL_CONVENTION", "VoxelImage", "voxelize", "save_voxels", "export_voxels",
+           "load_voxels"]
