@@ -138,6 +138,8 @@ def random_sphere_pack(n: int, diameter: float = 1.0, container_kind: str = "box
     fixture for wall-effect and voxel checks. It is not a poured pack: no gravity, no
     friction; the top is the flat lid at the container height. Cost grows steeply near
     jamming: 500 spheres take ~1 s at solid fraction 0.5 and ~6 s at 0.55 (2-core machine).
+    Small containers jam earlier (the walls exclude a shell of centres): 40 spheres need a
+    solid fraction of ~0.3.
 
     Args:
         n: number of spheres.
