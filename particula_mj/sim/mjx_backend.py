@@ -678,6 +678,8 @@ class MjxBatch:
         self._jax, self._mjx = jax, mjx
         self._device = jax.devices()[0]
         self.mx = mjx.put_model(model, impl=impl, device=self._device)
+        if impl == "warp":
+            self.mx = _quiet_iteration_warnings(self.mx)
         self._compiled = None
         self._chunk = jax.jit(jax.vmap(self._world_chunk, in_axes=(0, 0, 0, None, None)))
 
@@ -865,6 +867,17 @@ class MjxBatch:
                 f"Budgets: naconmax={self.budget.naconmax} (peak nacon {int(np.max(stats['peak_nacon']))}), "
                 f"njmax={self.budget.njmax} (peak nefc {int(np.max(stats['peak_nefc']))}); raise them "
                 "(warp_budget(contacts_per_grain=...)) and run again")
+
+
+def _quiet_iteration_warnings(mx):
+    """Stop MuJoCo Warp printing 'solver iterations limit reached' from every world at every
+    step (a CG pile at a fixed iteration count always hits it); the flag is still set and
+    reported in ``diagnostics['iteration_limit']``. Budget overflows keep printing."""
+    try:
+        flags = int(mx.opt._impl.warn_overflow)
+        return mx.tree_replace({"opt._impl.warn_overflow": flags & ~_OVERFLOW_ITERATIONS})
+    except Exception:  # pragma: no cover - field moved in another MJX version
+        return mx
 
 
 # --- a tiny scene for tests and benchmarks -----------------------------------------------

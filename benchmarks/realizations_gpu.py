@@ -1,0 +1,318 @@
+"""Benchmark: MJX realizations on one GPU, impl='jax' vs impl='warp', spheres (issue 8).
+
+One device call runs everything (see docs/mjx.md, "Running on a GPU"):
+
+    export PYTHONPATH=/tmp/site:$PWD; python3 benchmarks/realizations_gpu.py
+
+For each (impl, N grains, B worlds) of a priority-ordered list, until a wall-clock budget is
+spent: build the batch (impl='jax' first checks that it fits), compile the chunk function
+(timed apart), stage a column pour (stage_pour) and step it for the pour duration (3 s
+simulated) or until the per-configuration time cap, checking for NaN and Warp budget
+overflow after every chunk. Reported: compile seconds (XLA lower+compile, plus the first
+chunk's extra time, which holds the Warp kernel builds), steady batch-steps per second,
+world-steps per second, realizations per hour for the whole pour (steady, and counting one
+compile), XLA memory of the compiled chunk, and a physical check of finished pours (grains
+inside the box). A CPU MuJoCo baseline (one pour per N on one core, same scene and rules)
+runs alongside in a process pool. JSON and a text table go to $OUT (or ./out).
+
+On a machine without CUDA, ``--quick`` runs a tiny version of the same plan (impl='jax';
+impl='warp' too when warp-lang is importable, on the CPU) to check the script.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import multiprocessing as mp
+import os
+import platform
+import sys
+import time
+import traceback
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+RADIUS = 0.01          # m, sphere radius (DESIGN's measured 1000-sphere pour)
+TIMESTEP = 0.004       # s
+POUR_TIME = 3.0        # s simulated: a 1000-sphere CPU pour is at rest after ~3 s
+ITERATIONS = 10        # CG iterations
+LS_ITERATIONS = 5
+CHUNK = 50             # steps per jitted chunk (overflow/NaN check in between)
+DROP = 4 * RADIUS      # m, drop height of the CPU pour (2 diameters) -> fall-speed cap
+
+PLAN = [  # (impl, N, B), most informative first
+    ("warp", 100, 1), ("jax", 100, 1),
+    ("warp", 100, 64), ("jax", 100, 64),
+    ("warp", 250, 8), ("jax", 250, 8),
+    ("warp", 500, 8), ("jax", 500, 1),
+    ("warp", 1000, 8), ("jax", 1000, 1),
+    ("warp", 100, 256), ("jax", 100, 256),
+    ("warp", 1000, 64), ("warp", 500, 64), ("warp", 250, 64),
+    ("warp", 1000, 256), ("warp", 500, 256), ("warp", 250, 256),
+    ("warp", 1000, 1), ("warp", 500, 1), ("warp", 250, 1),
+    ("jax", 250, 1), ("warp", 100, 8), ("jax", 100, 8),
+]
+QUICK_PLAN = [("warp", 8, 1), ("jax", 8, 1), ("warp", 8, 4), ("jax", 8, 4), ("jax", 27, 2), ("jax", 2000, 1)]
+
+
+def scene(n: int):
+    """N spheres of radius RADIUS in a square box sized for a ~1.3 x pile-height wall.
+
+    Returns (model, half_extent, wall height)."""
+    from particula_mj.sim import mjx_backend as mb
+    vol = n * 4 / 3 * math.pi * RADIUS**3
+    bulk = vol / 0.6                                   # random loose packing ~ 0.6 solid
+    side = max(6 * RADIUS, 0.2 * (n / 1000) ** (1 / 3))
+    height = 1.3 * bulk / side**2 + 4 * RADIUS
+    m = mb.toy_sphere_box([RADIUS] * n, (side / 2, side / 2), height=height, timestep=TIMESTEP,
+                          iterations=ITERATIONS, ls_iterations=LS_ITERATIONS, solref=0.02)
+    return m, (side / 2, side / 2), height
+
+
+def staged(m, half, height, nworld, seed=0):
+    from particula_mj.sim import mjx_backend as mb
+    return mb.stage_pour(m, seed, nworld, half_extent=(half[0] - 0.001, half[1] - 0.001),
+                         z_start=height, drop_height=DROP)
+
+
+def inside_fraction(qpos, m, half, height):
+    from particula_mj.sim import mjx_backend as mb
+    lay = mb.grain_layout(m)
+    pos, _ = mb.grain_poses(qpos, lay)
+    tol = 0.5 * RADIUS
+    ok = ((np.abs(pos[..., 0]) <= half[0] + tol) & (np.abs(pos[..., 1]) <= half[1] + tol)
+          & (pos[..., 2] >= -tol) & (pos[..., 2] <= height + RADIUS))
+    return float(ok.mean()), float(pos[..., 2].mean())
+
+
+def run_config(impl, n, nworld, cap_s, pour_steps):
+    import jax
+    from particula_mj.sim import mjx_backend as mb
+    rec = dict(impl=impl, N=n, B=nworld, pour_steps=pour_steps, timestep=TIMESTEP)
+    m, half, height = scene(n)
+    if impl == "jax":
+        fp = mb.estimate_jax_footprint(m)
+        rec["jax_footprint"] = dict(pairs=fp.pairs, ncon=fp.ncon, nefc=fp.nefc, nv=fp.nv,
+                                    est_bytes_per_world=fp.bytes_per_world)
+    t0 = time.perf_counter()
+    try:
+        batch = mb.MjxBatch(m, nworld, impl=impl, chunk_steps=CHUNK)
+    except ValueError as exc:
+        rec.update(status="refused", reason=str(exc))
+        return rec
+    rec["build_s"] = time.perf_counter() - t0
+    if batch.budget is not None:
+        rec["budget"] = dict(naconmax=batch.budget.naconmax, njmax=batch.budget.njmax)
+    st = staged(m, half, height, nworld)
+    rec["compile_s"] = batch.compile(st.qpos)
+    try:
+        ma = batch._compiled.memory_analysis()
+        rec["xla_bytes"] = dict(argument=int(ma.argument_size_in_bytes), output=int(ma.output_size_in_bytes),
+                                temp=int(ma.temp_size_in_bytes), alias=int(ma.alias_size_in_bytes))
+    except Exception:  # noqa: BLE001
+        pass
+    t_start = time.perf_counter()
+    walls = []
+
+    def cb(step, stats):
+        walls.append(time.perf_counter())
+        if time.perf_counter() - t_start > cap_s and step < pour_steps:
+            raise _Cap(step)
+
+    try:
+        res = batch.run(st.qpos, st.qvel, st.schedule, nsteps=pour_steps, callback=cb)
+        steps_done, qpos, diag = res.steps, res.qpos, res.diagnostics
+        rec["finished_pour"] = True
+        rec["first_chunk_s"] = res.wall["first_chunk"]
+        chunk_walls = diag["chunk_wall"]
+    except _Cap as cap:
+        steps_done, qpos, diag = cap.step, None, None
+        rec["finished_pour"] = False
+        chunk_walls = list(np.diff([t_start] + walls))
+        rec["first_chunk_s"] = chunk_walls[0]
+    except (mb.BudgetOverflow, mb.SimulationDiverged) as exc:
+        rec.update(status="failed", reason=f"{type(exc).__name__}: {exc}")
+        return rec
+    steady = chunk_walls[1:] if len(chunk_walls) > 1 else chunk_walls
+    sec_per_step = float(np.median(steady)) / CHUNK
+    rec["steps_done"] = int(steps_done)
+    rec["sim_time_done"] = steps_done * TIMESTEP
+    rec["batch_steps_per_s"] = 1.0 / sec_per_step
+    rec["world_steps_per_s"] = nworld / sec_per_step
+    rec["jit_s"] = rec["compile_s"] + max(0.0, rec["first_chunk_s"] - float(np.median(steady)))
+    pour_s = pour_steps * sec_per_step
+    rec["pour_wall_s"] = pour_s
+    rec["realizations_per_hour"] = nworld * 3600.0 / pour_s
+    rec["realizations_per_hour_with_compile"] = nworld * 3600.0 / (pour_s + rec["jit_s"])
+    if diag is not None:
+        rec["peak_nacon"] = int(max(diag["peak_nacon"]))
+        rec["peak_nefc"] = int(np.max(np.stack(diag["peak_nefc"])))
+        rec["iteration_limit_share"] = float(np.mean(np.stack(diag["iteration_limit"])))
+        rec["final_max_speed"] = float(np.max(diag["max_speed"][-1]))
+        rec["inside_fraction"], rec["mean_z"] = inside_fraction(qpos, m, half, height)
+        rec["finite"] = bool(np.isfinite(qpos).all())
+    try:
+        stats = jax.devices()[0].memory_stats() or {}
+        rec["device_peak_bytes"] = int(stats.get("peak_bytes_in_use", 0))
+    except Exception:  # noqa: BLE001
+        pass
+    rec["status"] = "ok"
+    return rec
+
+
+class _Cap(Exception):
+    def __init__(self, step):
+        self.step = step
+
+
+def cpu_pour(n, pour_steps):
+    """One pour on one CPU core with MuJoCo (float64), same scene, staging and rules."""
+    import mujoco
+    from particula_mj.sim import mjx_backend as mb
+    m, half, height = scene(n)
+    st = staged(m, half, height, 1)
+    lay = mb.grain_layout(m)
+    d = mujoco.MjData(m)
+    d.qpos[:] = st.qpos[0]
+    hold = st.qpos[0].copy()
+    rel = st.schedule.release_step[0]
+    qmask = np.concatenate([rel, [0]])[lay.q_grain]
+    vmask = np.concatenate([rel, [0]])[lay.v_grain]
+    vz = lay.dofadr + 2
+    vcap = st.schedule.max_fall_speed
+    t0 = time.perf_counter()
+    for k in range(1, pour_steps + 1):
+        mujoco.mj_step(m, d)
+        if k <= rel.max():
+            held_q, held_v = k < qmask, k < vmask
+            d.qpos[held_q] = hold[held_q]
+            d.qvel[held_v] = 0.0
+        d.qvel[vz] = np.maximum(d.qvel[vz], -vcap)
+    wall = time.perf_counter() - t0
+    inside, mean_z = inside_fraction(d.qpos[None], m, half, height)
+    return dict(impl="cpu", N=n, B=1, steps=pour_steps, pour_wall_s=wall, steps_per_s=pour_steps / wall,
+                realizations_per_hour_per_core=3600.0 / wall, inside_fraction=inside, mean_z=mean_z,
+                ncon_final=int(d.ncon))
+
+
+def device_info():
+    info = dict(python=platform.python_version(), host_cpus=os.cpu_count())
+    try:
+        import jax
+        import mujoco
+        info.update(jax=jax.__version__, mujoco=mujoco.__version__,
+                    devices=[str(d) for d in jax.devices()],
+                    device_kind=jax.devices()[0].device_kind)
+    except Exception as exc:  # noqa: BLE001
+        info["error"] = repr(exc)
+    try:
+        import warp
+        info["warp"] = warp.__version__
+    except Exception:  # noqa: BLE001
+        info["warp"] = None
+    try:
+        import subprocess
+        info["nvidia_smi"] = subprocess.run(
+            ["nvidia-smi", "--query-gpu=name,memory.total,driver_version", "--format=csv,noheader"],
+            capture_output=True, text=True, timeout=20).stdout.strip()
+    except Exception:  # noqa: BLE001
+        info["nvidia_smi"] = None
+    return info
+
+
+def table(results):
+    head = (f"{'impl':5} {'N':>5} {'B':>4} {'status':8} {'jit s':>7} {'steps/s':>9} {'wsteps/s':>10} "
+            f"{'sim s':>6} {'real/h':>9} {'r/h+jit':>9} {'GiB':>6} {'inside':>6}")
+    lines = [head, "-" * len(head)]
+    for r in results:
+        if r.get("impl") == "cpu" and "steps_per_s" in r:
+            lines.append(f"{'cpu':5} {r['N']:>5} {'1':>4} {'1 core':8} {'':>7} {r['steps_per_s']:>9.1f} "
+                         f"{r['steps_per_s']:>10.1f} {r['steps'] * TIMESTEP:>6.2f} "
+                         f"{r['realizations_per_hour_per_core']:>9.1f} {'':>9} {'':>6} {r['inside_fraction']:>6.3f}")
+            continue
+        if r.get("status") != "ok":
+            lines.append(f"{r['impl']:5} {r.get('N', '?'):>5} {r.get('B', '?'):>4} {r.get('status', '?'):8} "
+                         f"{(r.get('reason') or '')[:90]}")
+            continue
+        xb = r.get("xla_bytes", {})
+        gib = (xb.get("argument", 0) + xb.get("temp", 0) + xb.get("output", 0)) / 2**30
+        lines.append(
+            f"{r['impl']:5} {r['N']:>5} {r['B']:>4} {'ok' if r['finished_pour'] else 'partial':8} {r['jit_s']:>7.1f} "
+            f"{r['batch_steps_per_s']:>9.1f} {r['world_steps_per_s']:>10.0f} {r['sim_time_done']:>6.2f} "
+            f"{r['realizations_per_hour']:>9.0f} {r['realizations_per_hour_with_compile']:>9.0f} {gib:>6.2f} "
+            f"{r.get('inside_fraction', float('nan')):>6.3f}")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--budget-s", type=float, default=470.0, help="wall seconds for the GPU plan")
+    ap.add_argument("--cap-s", type=float, default=25.0, help="stepping seconds per configuration")
+    ap.add_argument("--quick", action="store_true", help="tiny plan for a CPU check")
+    ap.add_argument("--no-cpu", action="store_true", help="skip the CPU MuJoCo baseline")
+    ap.add_argument("--out", default=os.environ.get("OUT", "out"))
+    args = ap.parse_args(argv)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    t_begin = time.perf_counter()
+    plan = QUICK_PLAN if args.quick else PLAN
+    pour_steps = 100 if args.quick else int(round(POUR_TIME / TIMESTEP))
+    pour_steps = int(math.ceil(pour_steps / CHUNK) * CHUNK)
+    cpu_ns = (8, 27) if args.quick else (100, 250, 500, 1000)
+    pool = None
+    cpu_jobs = []
+    if not args.no_cpu:
+        pool = mp.get_context("spawn").Pool(len(cpu_ns))
+        cpu_jobs = [pool.apply_async(cpu_pour, (n, pour_steps)) for n in cpu_ns]
+    info = device_info()
+    print("device:", json.dumps(info), flush=True)
+    try:
+        import warp  # noqa: F401
+        have_warp = True
+    except Exception:  # noqa: BLE001
+        have_warp = False
+    results = []
+
+    def save():
+        payload = dict(device=info, settings=dict(radius=RADIUS, timestep=TIMESTEP, pour_time=POUR_TIME,
+                                                  pour_steps=pour_steps, iterations=ITERATIONS,
+                                                  ls_iterations=LS_ITERATIONS, chunk=CHUNK, drop=DROP),
+                       results=results, elapsed_s=time.perf_counter() - t_begin)
+        (out / "realizations_gpu.json").write_text(json.dumps(payload, indent=1, default=float))
+        (out / "realizations_gpu.txt").write_text(table(results) + "\n")
+
+    for impl, n, nworld in plan:
+        left = args.budget_s - (time.perf_counter() - t_begin)
+        if left < 20:
+            print(f"budget spent: stop before {impl} N={n} B={nworld}", flush=True)
+            break
+        if impl == "warp" and not have_warp:
+            results.append(dict(impl=impl, N=n, B=nworld, status="skipped", reason="warp-lang not importable"))
+            continue
+        t0 = time.perf_counter()
+        try:
+            rec = run_config(impl, n, nworld, min(args.cap_s, max(5.0, left - 15)), pour_steps)
+        except Exception as exc:  # noqa: BLE001 - record and go on
+            rec = dict(impl=impl, N=n, B=nworld, status="error", reason=f"{type(exc).__name__}: {exc}",
+                       trace=traceback.format_exc()[-2000:])
+        rec["config_wall_s"] = time.perf_counter() - t0
+        results.append(rec)
+        print(json.dumps({k: v for k, v in rec.items() if k != "trace"}, default=float), flush=True)
+        save()
+    for job in cpu_jobs:
+        try:
+            results.append(job.get(timeout=max(1.0, args.budget_s + 60 - (time.perf_counter() - t_begin))))
+        except Exception as exc:  # noqa: BLE001
+            results.append(dict(impl="cpu", status="error", reason=repr(exc)))
+    if pool is not None:
+        pool.terminate()
+    save()
+    print(table(results), flush=True)
+
+
+if __name__ == "__main__":
+    main()
