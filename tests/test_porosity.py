@@ -198,6 +198,9 @@ def test_analyze_file_round_trip(tmp_path):
         path = pack.save(tmp_path / "sc.h5")
     except ImportError:
         pytest.skip("HDF5 pack writer not available")
-    res = analyze_file(path, wall_band=1.0, voxels_per_diameter=10, n_offsets=2)
+    res = analyze_file(path, store=True, wall_band=1.0, voxels_per_diameter=10, n_offsets=2)
     assert res["coordination"]["mean"] == 6
     assert res["file"].endswith("sc.h5")
+    from particula_mj.pack import Pack
+
+    assert Pack.load(path).analysis["coordination"]["mean"] == 6

@@ -90,11 +90,13 @@ def analyze(pack, wall_band: float = DEFAULT_WALL_BAND,
     return _plain(result)
 
 
-def analyze_file(path: str | Path, **kwargs) -> dict:
+def analyze_file(path: str | Path, store: bool = False, **kwargs) -> dict:
     """:func:`analyze` the pack stored in an HDF5 file.
 
     Args:
         path: pack file written by :meth:`~particula_mj.pack.Pack.save`.
+        store: also write the results into the file (its ``/analysis`` group, replacing
+            earlier results; read back as ``Pack.load(path).analysis``).
         **kwargs: passed to :func:`analyze`.
 
     Raises:
@@ -106,6 +108,10 @@ def analyze_file(path: str | Path, **kwargs) -> dict:
 
     result = analyze(Pack.load(path), **kwargs)
     result["file"] = str(path)
+    if store:
+        from ..io.hdf5 import store_analysis
+
+        store_analysis(path, result)
     return result
 
 

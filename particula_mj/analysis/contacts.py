@@ -7,8 +7,10 @@ same two grains (MuJoCo gives up to four for two meshes) are one contact.
 
 Grains next to the boundaries have fewer grain-grain contacts for geometric reasons, so the
 coordination statistics use only *interior* grains: active grains that touch neither a wall,
-the floor nor the lid and whose bounding sphere stays ``exclude_band`` mean diameters away
-from the side walls, the floor and the top surface (:func:`~.porosity.top_surface`).
+the floor nor the lid and that stay ``exclude_band`` mean diameters away
+from the side walls, the floor and the top surface (:func:`~.porosity.top_surface`)
+(measured from the grain's bounding box; for a cylinder from its largest distance from the
+axis).
 Rattlers are interior grains with fewer than ``rattler_threshold`` (4) contacts; the mean
 coordination is reported with and without them.
 
@@ -233,11 +235,7 @@ def interior_grains(pack, contacts: Contacts | None = None, exclude_band: float 
     top = top_surface(pack) if top is None else top
     sol = pack_solids(pack)
     band = exclude_band * d
-    c = sol.position
-    rb = 0.5 * np.linalg.norm(sol.upper - sol.lower, axis=1)
-    if sol.is_sphere.any():
-        rb = np.where(sol.is_sphere, sol.radius, rb)
-    ok = (sol.lower[:, 2] >= band) & (c[:, 2] + rb <= top - band)
+    ok = (sol.lower[:, 2] >= band) & (sol.upper[:, 2] <= top - band)
     size = pack.container.size
     if pack.container.kind == "cylinder":
         ok &= sol.rxy_max <= size[0] / 2 - band

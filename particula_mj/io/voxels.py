@@ -162,21 +162,22 @@ def voxelize(pack, voxels_per_diameter: float | None = None, voxel_size: float |
     if labels:
         lab = np.zeros(grid.shape, np.int32)
         rasterize(solids, grid, labels=lab)
-        solid = lab > 0
+        pore = lab == 0
     else:
         lab = None
-        solid = np.zeros(grid.shape, bool)
-        rasterize(solids, grid, solid=solid)
+        pore = np.zeros(grid.shape, bool)
+        rasterize(solids, grid, solid=pore)
+        np.logical_not(pore, out=pore)
     if pack.container.kind == "cylinder":
         x, y = grid.centres(0), grid.centres(1)
         out = x[:, None] ** 2 + y[None, :] ** 2 > (pack.container.size[0] / 2) ** 2
-        solid[out] = True
+        pore[out] = False
         if lab is not None:
             lab[out] = -1
     meta = {"mean_diameter": d, "voxels_per_diameter": vpd, "offset": [float(v) for v in off],
             "container": pack.container.kind, "n_grains": int(solids.n),
             "geometry": "MuJoCo collision solids (primitives or convex parts), voxel centres sampled"}
-    return VoxelImage(~solid, lab, h, tuple(float(v) for v in grid.origin), meta)
+    return VoxelImage(pore, lab, h, tuple(float(v) for v in grid.origin), meta)
 
 
 def _format(path: Path, fmt: str | None) -> str:
