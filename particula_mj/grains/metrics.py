@@ -272,6 +272,8 @@ class GrainMetrics:
         n_faces: triangles of the full-resolution mesh.
         n_parts: convex collision parts.
         max_part_vertices: largest vertex count among the collision parts.
+        parts_volume: summed volume of the convex collision parts, m^3 (overlaps counted
+            twice); ``parts_volume / mesh_volume`` shows what the hull cap keeps.
         analytic: True when volume, area, sphericity, inertia and axes are the exact
             primitive's (see :func:`primitive_solid`), False when from the mesh.
         mesh_volume: volume of the full-resolution mesh, m^3.
@@ -296,6 +298,7 @@ class GrainMetrics:
     n_faces: int
     n_parts: int
     max_part_vertices: int
+    parts_volume: float
     analytic: bool
     mesh_volume: float
     mesh_area: float
@@ -320,6 +323,7 @@ class GrainMetrics:
             "n_faces": self.n_faces,
             "n_parts": self.n_parts,
             "max_part_vertices": self.max_part_vertices,
+            "parts_volume": self.parts_volume,
             "analytic": self.analytic,
             "mesh_volume": self.mesh_volume,
             "mesh_area": self.mesh_area,
@@ -381,6 +385,7 @@ def grain_metrics(grain: Grain, bins: int = 20) -> GrainMetrics:
         n_faces=int(len(f)),
         n_parts=len(grain.parts),
         max_part_vertices=max((len(p.vertices) for p in grain.parts), default=0),
+        parts_volume=float(sum(volume(p.vertices, p.faces) for p in grain.parts)),
         analytic=grain.primitive is not None,
         mesh_volume=mesh_vol,
         mesh_area=mesh_area,
