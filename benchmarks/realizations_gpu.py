@@ -34,7 +34,20 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _backend():
+    """particula_mj/sim/mjx_backend.py, loaded by path: it needs only numpy, mujoco and jax, so
+    the device machine needs none of the package's other dependencies."""
+    import importlib.util
+    name = "particula_mj_mjx_backend"
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, ROOT / "particula_mj" / "sim" / "mjx_backend.py")
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[name] = mod
+        spec.loader.exec_module(mod)
+    return sys.modules[name]
 
 RADIUS = 0.01          # m, sphere radius (DESIGN's measured 1000-sphere pour)
 TIMESTEP = 0.004       # s
@@ -63,7 +76,7 @@ def scene(n: int):
     """N spheres of radius RADIUS in a square box sized for a ~1.3 x pile-height wall.
 
     Returns (model, half_extent, wall height)."""
-    from particula_mj.sim import mjx_backend as mb
+    mb = _backend()
     vol = n * 4 / 3 * math.pi * RADIUS**3
     bulk = vol / 0.6                                   # random loose packing ~ 0.6 solid
     side = max(6 * RADIUS, 0.2 * (n / 1000) ** (1 / 3))
@@ -74,13 +87,13 @@ def scene(n: int):
 
 
 def staged(m, half, height, nworld, seed=0):
-    from particula_mj.sim import mjx_backend as mb
+    mb = _backend()
     return mb.stage_pour(m, seed, nworld, half_extent=(half[0] - 0.001, half[1] - 0.001),
                          z_start=height, drop_height=DROP)
 
 
 def inside_fraction(qpos, m, half, height):
-    from particula_mj.sim import mjx_backend as mb
+    mb = _backend()
     lay = mb.grain_layout(m)
     pos, _ = mb.grain_poses(qpos, lay)
     tol = 0.5 * RADIUS
@@ -91,7 +104,7 @@ def inside_fraction(qpos, m, half, height):
 
 def run_config(impl, n, nworld, cap_s, pour_steps):
     import jax
-    from particula_mj.sim import mjx_backend as mb
+    mb = _backend()
     rec = dict(impl=impl, N=n, B=nworld, pour_steps=pour_steps, timestep=TIMESTEP)
     m, half, height = scene(n)
     if impl == "jax":
@@ -172,7 +185,7 @@ class _Cap(Exception):
 def cpu_pour(n, pour_steps):
     """One pour on one CPU core with MuJoCo (float64), same scene, staging and rules."""
     import mujoco
-    from particula_mj.sim import mjx_backend as mb
+    mb = _backend()
     m, half, height = scene(n)
     st = staged(m, half, height, 1)
     lay = mb.grain_layout(m)
@@ -197,6 +210,47 @@ def cpu_pour(n, pour_steps):
     return dict(impl="cpu", N=n, B=1, steps=pour_steps, pour_wall_s=wall, steps_per_s=pour_steps / wall,
                 realizations_per_hour_per_core=3600.0 / wall, inside_fraction=inside, mean_z=mean_z,
                 ncon_final=int(d.ncon))
+
+
+def correctness(impls):
+    """MJX vs CPU MuJoCo on a 3-sphere scene (100 steps of 2 ms, hold/release/cap rules), and a
+    deliberately tiny Warp budget that must raise BudgetOverflow."""
+    import mujoco
+    mb = _backend()
+    m = mb.toy_sphere_box([0.010, 0.009, 0.011], (0.025, 0.025), timestep=0.002)
+    st = mb.stage_pour(m, seed=1, nworld=4, half_extent=(0.024, 0.024), z_start=0.004, drop_height=0.02)
+    lay = mb.grain_layout(m)
+    d = mujoco.MjData(m)
+    d.qpos[:] = st.qpos[0]
+    ref = []
+    for k in range(1, 101):
+        mujoco.mj_step(m, d)
+        for g in range(lay.n):
+            va = lay.dofadr[g]
+            d.qvel[va + 2] = max(d.qvel[va + 2], -st.schedule.max_fall_speed)
+        if k % 10 == 0:
+            ref.append(d.qpos.copy())
+    ref_pos = mb.grain_poses(np.array(ref), lay)[0]
+    out = {}
+    for impl in impls:
+        try:
+            res = mb.MjxBatch(m, 4, impl=impl, chunk_steps=10).run(st.qpos, st.qvel, st.schedule, nsteps=100,
+                                                                   keep_trajectory=True)
+            err = np.abs(mb.grain_poses(res.trajectory[:, 0], lay)[0] - ref_pos).max(axis=(1, 2))
+            out[impl] = dict(max_pos_err_m=float(err.max()), first_chunk_err_m=float(err[0]),
+                             finite=bool(np.isfinite(res.qpos).all()))
+        except Exception as exc:  # noqa: BLE001
+            out[impl] = dict(error=f"{type(exc).__name__}: {exc}")
+    if "warp" in impls:
+        try:
+            mb.MjxBatch(m, 4, impl="warp", chunk_steps=10, budget=mb.WarpBudget(naconmax=2, njmax=64)).run(
+                st.qpos, st.qvel, st.schedule, nsteps=50)
+            out["overflow_check"] = "NOT raised"
+        except mb.BudgetOverflow as exc:
+            out["overflow_check"] = f"raised: {str(exc)[:160]}"
+        except Exception as exc:  # noqa: BLE001
+            out["overflow_check"] = f"other error {type(exc).__name__}: {exc}"
+    return out
 
 
 def device_info():
@@ -276,9 +330,11 @@ def main(argv=None):
     except Exception:  # noqa: BLE001
         have_warp = False
     results = []
+    checks = correctness(["jax", "warp"] if have_warp else ["jax"])
+    print("correctness:", json.dumps(checks), flush=True)
 
     def save():
-        payload = dict(device=info, settings=dict(radius=RADIUS, timestep=TIMESTEP, pour_time=POUR_TIME,
+        payload = dict(device=info, correctness=checks, settings=dict(radius=RADIUS, timestep=TIMESTEP, pour_time=POUR_TIME,
                                                   pour_steps=pour_steps, iterations=ITERATIONS,
                                                   ls_iterations=LS_ITERATIONS, chunk=CHUNK, drop=DROP),
                        results=results, elapsed_s=time.perf_counter() - t_begin)
