@@ -85,19 +85,21 @@ def _wall_contacts(pack, solids: PackSolids, tol: float) -> Contacts:
                     nan, nan.copy(), np.concatenate(gaps))
 
 
-def _mujoco_grain_contacts(pack, solids: PackSolids, tol: float) -> Contacts:
-    """Grain-grain contacts of arbitrary shapes by MuJoCo's collision detection."""
+def _mujoco_contacts_rows(pack, solids: PackSolids, rows: np.ndarray, tol: float):
+    """MuJoCo contacts among the grains ``rows`` of ``solids``: (row pairs, points, normals, dist)."""
     import mujoco
 
     spec = mujoco.MjSpec()
     spec.option.gravity = [0, 0, 0]
+    # arena for the broadphase (~2 n^2 bytes) and the contacts, as scene/builder sizes it
+    spec.memory = max(64 << 20, len(rows) * (64 << 10))
     geom_row = []
-    for g in range(solids.n):
+    for g in rows:
         s = solids.shapes[solids.shape_id[g]]
         sc = float(solids.scale[g])
         grain = pack.shapes[pack.shape_id[solids.index[g]]]
         q = np.asarray(pack.quaternion[solids.index[g]], float)
-        body = spec.worldbody.add_body(name=f"g{g}", pos=solids.position[g].tolist(), quat=q.tolist())
+        body = spec.worldbody.add_body(pos=solids.position[g].tolist(), quat=q.tolist())
         body.add_freejoint()
         kw = dict(margin=tol, gap=0.0, contype=1, conaffinity=1)
         if s.kind != "convex":
@@ -118,17 +120,41 @@ def _mujoco_grain_contacts(pack, solids: PackSolids, tol: float) -> Contacts:
     mujoco.mj_collision(model, data)
     n = data.ncon
     row_of_geom = np.asarray(geom_row)
-    if n == 0:
-        return Contacts.empty()
     con = data.contact
-    g1, g2 = row_of_geom[np.asarray(con.geom1[:n])], row_of_geom[np.asarray(con.geom2[:n])]
+    g1, g2 = row_of_geom[np.asarray(con.geom1[:n], int)], row_of_geom[np.asarray(con.geom2[:n], int)]
     dist = np.asarray(con.dist[:n], float)
     keep = (dist <= tol) & (g1 != g2)
-    pairs = np.column_stack([solids.index[g1], solids.index[g2]])[keep]
-    normals = np.asarray(con.frame[:n, :3], float)[keep]
-    points = np.asarray(con.pos[:n], float)[keep]
+    return (np.column_stack([g1, g2])[keep], np.asarray(con.pos[:n], float)[keep],
+            np.asarray(con.frame[:n, :3], float)[keep], dist[keep])
+
+
+def _mujoco_grain_contacts(pack, solids: PackSolids, tol: float, chunk: int = 600) -> Contacts:
+    """Grain-grain contacts of arbitrary shapes by MuJoCo's collision detection.
+
+    MuJoCo's compile time grows with the square of the number of meshes (about 1 s for
+    1000, 11 s for 4000 on a 2-core machine), so the grains are taken in slabs of
+    ``chunk`` (sorted by height), each with the later slabs' grains that reach into it;
+    every pair is found once, in the slab of its lower-ranked grain.
+    """
+    n = solids.n
+    order = np.argsort(solids.lower[:, 2], kind="stable")
+    chunks = np.array_split(order, max(1, math.ceil(n / chunk)))
+    owner = np.empty(n, int)
+    for k, c in enumerate(chunks):
+        owner[c] = k
+    out = []
+    for k, core in enumerate(chunks):
+        z0, z1 = solids.lower[core, 2].min() - tol, solids.upper[core, 2].max() + tol
+        halo = np.flatnonzero((owner > k) & (solids.lower[:, 2] <= z1) & (solids.upper[:, 2] >= z0))
+        pairs, pts, nrm, dist = _mujoco_contacts_rows(pack, solids, np.concatenate([core, halo]), tol)
+        mine = (owner[pairs[:, 0]] == k) | (owner[pairs[:, 1]] == k)
+        out.append((pairs[mine], pts[mine], nrm[mine], dist[mine]))
+    pairs = np.vstack([o[0] for o in out])
+    if not len(pairs):
+        return Contacts.empty()
     k = len(pairs)
-    return Contacts(pairs.astype(int), points, normals, np.full(k, np.nan), np.full(k, np.nan), dist[keep])
+    return Contacts(solids.index[pairs].astype(int), np.vstack([o[1] for o in out]), np.vstack([o[2] for o in out]),
+                    np.full(k, np.nan), np.full(k, np.nan), np.concatenate([o[3] for o in out]))
 
 
 def geometric_contacts(pack, tolerance: float | None = None, walls: bool = True) -> Contacts:
@@ -137,8 +163,9 @@ def geometric_contacts(pack, tolerance: float | None = None, walls: bool = True)
     Spheres (every grain an exact sphere): exact, pairs with centre distance
     ``<= r1 + r2 + tolerance`` (a cKDTree search). Any other shapes: MuJoCo's own collision
     detection (the same convex geoms it simulates: primitives and convex parts, geom margin
-    = ``tolerance``) on a model built from the pack in its final pose; one grain pair may
-    give several points. Wall, floor and lid contacts come from each grain's extreme points.
+    = ``tolerance``) on models built from the pack in its final pose, in height slabs of
+    600 grains (MuJoCo's compile is quadratic in the number of meshes); one grain pair may
+    give several points. ~1.5 s per 1000 mesh grains on a 2-core machine. Wall, floor and lid contacts come from each grain's extreme points.
 
     The contacts carry no forces (``normal_force`` and ``tangential_force`` are NaN);
     ``distance`` is the gap (negative: overlap).
