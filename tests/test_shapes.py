@@ -11,6 +11,7 @@ from scipy.spatial import ConvexHull
 from particula_mj.grains import metrics, shapes
 from particula_mj.grains.grain import Grain
 from particula_mj.grains.hull import cap_hull, convex_hull
+from particula_mj.grains.noise import fbm
 from particula_mj.spec import GrainShape, SpecError
 
 # Fast CoACD settings for the example shell (coarse search; the default is finer).
@@ -97,13 +98,17 @@ def test_perlin_seeding():
     assert a.params["seed"] == 3 and a.params["amplitude"] == 0.4
 
 
-def test_perlin_displacement_is_radial_and_bounded():
-    amp = 0.3
-    g = shapes.perlin_grain(amp, octaves=1, seed=0)
-    # hull vertices are displaced icosphere vertices: radius within 1 +- amp (one octave, |noise| <= 1)
-    r = np.linalg.norm(g.vertices + metrics.centroid(g.vertices * 0 + g.vertices, g.faces), axis=1)
-    assert r.max() < 1 + amp + 0.05 and r.min() > 1 - amp - 0.05
-    assert np.ptp(r) > 0.05
+def test_perlin_grain_is_the_hull_of_radially_displaced_icosphere():
+    amp, seed = 0.3, 0
+    g = shapes.perlin_grain(amp, frequency=2.0, octaves=2, seed=seed)
+    v, _ = shapes.icosphere(3)
+    moved = v * (1 + amp * fbm(v, 2, 2.0, 2.0, 0.5, seed))[:, None]
+    hv, hf = convex_hull(moved)
+    expected = hv - metrics.centroid(hv, hf)
+    key = lambda a: np.round(a, 12)[np.lexsort(np.round(a, 12).T)]   # noqa: E731
+    np.testing.assert_allclose(key(g.vertices), key(expected), atol=1e-12)
+    r = np.linalg.norm(moved, axis=1)
+    assert np.ptp(r) > 0.1 and r.max() <= 1 + amp * 1.5 and r.min() >= 1 - amp * 1.5
 
 
 def test_deformed_cube():

@@ -91,6 +91,7 @@ def test_make_grain_applies_sizing_and_scales_parts():
     np.testing.assert_allclose(g.vertices, raw.vertices * f, rtol=1e-14)
     np.testing.assert_allclose(g.parts[0].vertices, raw.parts[0].vertices * f, rtol=1e-14)
     assert np.linalg.norm(g.vertices, axis=1).max() == pytest.approx(D / 2, rel=1e-12)
+    assert not g.vertices.flags.writeable and not g.parts[0].vertices.flags.writeable
 
 
 def test_mesh_grain_sizing(tmp_path):

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+from dataclasses import replace
 from importlib import resources
 from pathlib import Path
 from types import MappingProxyType
@@ -498,10 +499,7 @@ def make_grain(shape: GrainShape, diameter: float, seed: int = 0) -> Grain:
     s = _integer("seed", seed, 0)
     grain = _from_shape(shape, s)
     sized = size_grain(grain, d, shape.sizing)
-    params = {"kind": shape.kind, **sized.params, "seed": s}
-    return Grain(kind=sized.kind, vertices=_readonly(sized.vertices), faces=sized.faces,
-                 parts=tuple(ConvexPart(_readonly(p.vertices), p.faces) for p in sized.parts),
-                 primitive=sized.primitive, params=MappingProxyType(params))
+    return replace(sized, params=MappingProxyType({"kind": shape.kind, **sized.params, "seed": s}))
 
 
 __all__ = [

@@ -26,7 +26,7 @@ from types import MappingProxyType
 import numpy as np
 
 from particula_mj.grains import metrics
-from particula_mj.grains.grain import Grain
+from particula_mj.grains.grain import ConvexPart, Grain
 from particula_mj.grains.hull import hull_planes
 from particula_mj.spec import SIZING_MODES, SpecError
 
@@ -111,12 +111,20 @@ def scale_factor(grain: Grain, diameter: float, mode: str = "volume") -> float:
 def size_grain(grain: Grain, diameter: float, mode: str = "volume") -> Grain:
     """Return ``grain`` scaled to the target diameter in sizing ``mode``.
 
-    ``params`` gains ``diameter`` (m), ``sizing`` and ``scale`` (the applied factor).
+    ``params`` gains ``diameter`` (m), ``sizing`` and ``scale`` (the applied factor). The
+    returned arrays are read-only, like those of the shape generators.
     """
     f = scale_factor(grain, diameter, mode)
     sized = grain.scaled(f)
     params = {**grain.params, "diameter": float(diameter), "sizing": mode, "scale": f}
-    return replace(sized, params=MappingProxyType(params))
+    parts = tuple(ConvexPart(_readonly(p.vertices), p.faces) for p in sized.parts)
+    return replace(sized, vertices=_readonly(sized.vertices), parts=parts, params=MappingProxyType(params))
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    a = np.ascontiguousarray(a)
+    a.flags.writeable = False
+    return a
 
 
 __all__ = ["SizeMeasures", "primitive_measures", "size_measures", "scale_factor", "size_grain"]
