@@ -228,7 +228,38 @@ def _cmd_grain(args) -> int:
 
 # -- framework -----------------------------------------------------------------------------
 
-_SUBCOMMANDS: list[Callable] = [_add_grain_parser]
+def _add_run_parser(sub) -> None:
+    from .commands import add_run_parser
+
+    add_run_parser(sub)
+
+
+def _add_convert_parser(sub) -> None:
+    from .commands import add_convert_parser
+
+    add_convert_parser(sub)
+
+
+def _add_analyze_parser(sub) -> None:
+    from .commands import add_analyze_parser
+
+    add_analyze_parser(sub)
+
+
+def _add_export_parser(sub) -> None:
+    from .commands import add_export_parser
+
+    add_export_parser(sub)
+
+
+def _add_sweep_parser(sub) -> None:
+    from .commands import add_sweep_parser
+
+    add_sweep_parser(sub)
+
+
+_SUBCOMMANDS: list[Callable] = [_add_run_parser, _add_convert_parser, _add_analyze_parser, _add_export_parser,
+                                _add_sweep_parser, _add_grain_parser]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -249,7 +280,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the console script; returns the exit code (0 ok, 2 bad input)."""
+    """Run the console script; returns the exit code (0 ok, 1 failed run, 2 bad input)."""
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
@@ -267,6 +298,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, FileNotFoundError) as exc:
         print(_error_line(str(exc) or type(exc).__name__), file=sys.stderr)
         return 2
+    except RuntimeError as exc:  # a run that failed (diverged, did not settle, grain escaped)
+        print(f"{PROG}: failed: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted (no output file was written)", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

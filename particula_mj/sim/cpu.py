@@ -108,7 +108,12 @@ class Simulation:
         """Make grains static at their current poses."""
         q = self.qpos(indices)
         builder.set_released_in_spec(self.spec, np.flatnonzero(self.status == RELEASED))
-        builder.cement_grains(self.spec, indices, q)
+        cb = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, "container")
+        pose = None
+        if cb >= 0:  # shaker: cemented grains are welded to the container, in its frame
+            mujoco.mj_kinematics(self.model, self.data)
+            pose = (self.data.xpos[cb].copy(), self.data.xquat[cb].copy())
+        builder.cement_grains(self.spec, indices, q, pose)
         self.final_pose[indices] = q
         self.status[indices] = CEMENTED
         self.recompile()
@@ -187,9 +192,32 @@ class Simulation:
         self.timer.steps += nstep
         self.check_health()
 
+    def escaped(self) -> np.ndarray:
+        """Ids of live grains whose centroid left the container (through a wall or the floor)."""
+        live = self.live()
+        if len(live) == 0:
+            return live
+        p = self.qpos(live)[:, :3]
+        c = self.pop.container
+        t = c.wall_thickness
+        if c.kind == "cylinder":
+            out = np.hypot(p[:, 0], p[:, 1]) > c.size[0] / 2 + t
+        else:
+            out = (np.abs(p[:, 0]) > c.size[0] / 2 + t) | (np.abs(p[:, 1]) > c.size[1] / 2 + t)
+        out |= p[:, 2] < -t
+        return live[out]
+
     def check_health(self) -> None:
-        """Raise SimulationDiverged naming the step and the grain on NaN/Inf or bad qacc."""
+        """Raise SimulationDiverged naming the step and the grain on NaN/Inf, bad qacc, or a
+        grain that left the container."""
         d = self.data
+        gone = self.escaped()
+        if len(gone):
+            i = int(gone[0])
+            raise SimulationDiverged(
+                f"grain {i} (diameter {self.pop.diameter[i]:.4g} m) left the container at step {self.timer.steps} "
+                f"(t = {d.time:.4f} s, position {np.round(self.qpos([i])[0, :3], 4).tolist()} m): try a smaller "
+                f"timestep (--set solver.timestep={self.opts.timestep / 2:.3g}) or a wider container")
         for w in _WARNINGS:
             k = int(getattr(mujoco.mjtWarning, w))
             count = int(d.warning[k].number)

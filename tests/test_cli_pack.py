@@ -1,0 +1,83 @@
+"""particula-mj run / convert / analyze / export as a user runs them."""
+
+import json
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+from particula_mj.cli import main
+from particula_mj.pack import Pack
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "shared" / "particula-examples"
+
+
+@pytest.fixture(scope="module")
+def pack_file(tmp_path_factory):
+    out = tmp_path_factory.mktemp("run") / "pack.h5"
+    rc = main(["run", "--out", str(out), "--set", "grain_count=60", "--set", "layers.0.rest_time=0.1", "--quiet"])
+    assert rc == 0
+    return out
+
+
+def test_run_default_writes_a_loadable_pack(pack_file):
+    pack = Pack.load(pack_file)
+    assert pack.n == 60
+    assert pack.shapes[0].kind == "perlin"
+    with h5py.File(pack_file) as f:
+        assert "<mujoco" in f.attrs["model_xml"]
+        assert "grain_count = 60" in f.attrs["spec_toml"]
+        assert json.loads(f.attrs["provenance"])["wall_time"]["total"] > 0
+    assert not Path(str(pack_file) + ".part").exists()
+
+
+def test_analyze_json(pack_file, capsys):
+    assert main(["analyze", str(pack_file), "--json", "--voxels-per-diameter", "8"]) == 0
+    res = json.loads(capsys.readouterr().out)
+    bulk = res["porosity"]["bulk"]["mesh"]["porosity"]
+    assert 0.25 < bulk < 0.7
+    assert res["n_grains"] == 60
+
+
+def test_export_mesh_voxels_results(pack_file, tmp_path):
+    assert main(["export", str(pack_file), "mesh", "--out", str(tmp_path / "pack.stl"), "--quiet"]) == 0
+    assert (tmp_path / "pack.stl").stat().st_size > 0
+    assert main(["export", str(pack_file), "voxels", "--out", str(tmp_path / "v.npy"), "--quiet"]) == 0
+    pore = np.load(tmp_path / "v.npy")
+    assert pore.dtype == bool and 0.2 < pore.mean() < 0.9
+    assert main(["export", str(pack_file), "results-dat", "--out", str(tmp_path / "Results.dat"), "--quiet"]) == 0
+    assert len((tmp_path / "Results.dat").read_text().strip().splitlines()) >= 60
+
+
+def test_particula_file_runs_and_converts(tmp_path):
+    params = EXAMPLES / "Parameters_01_HelloWorld.txt"
+    out = tmp_path / "hello.h5"
+    assert main(["run", str(params), "--out", str(out), "--set", "grain_count=30", "--quiet"]) == 0
+    assert Pack.load(out).n == 30
+    toml = tmp_path / "hello.toml"
+    assert main(["convert", str(params), str(toml), "--quiet"]) == 0
+    assert "grain_count = 100" in toml.read_text()
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["run", "missing.toml"], "SPEC"),
+    (["run", "--set", "grain_count=0"], "grain_count"),
+    (["run", "--set", "nonsense"], "--set"),
+    (["run", "--out", "pack.txt"], "--out"),
+    (["analyze", "missing.h5"], "not found"),
+    (["sweep", "grain_count", "10", "--backend", "cpu", "--out", "x.csv"], "--out"),
+])
+def test_bad_input_is_one_line_exit_2(argv, needle, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and needle in err[0]
+
+
+def test_not_a_pack_file(tmp_path, capsys):
+    bad = tmp_path / "x.h5"
+    with h5py.File(bad, "w") as f:
+        f["a"] = 1
+    assert main(["analyze", str(bad)]) == 2
+    assert "not a particula_mj pack" in capsys.readouterr().err
