@@ -23,7 +23,7 @@ from ..grains.metrics import grain_metrics
 from ..pack import LidState, Pack
 from ..scene import builder
 from ..spec import Layer, PackSpec, dumps
-from .cpu import RELEASED, Simulation
+from .cpu import CEMENTED, RELEASED, Simulation
 from .deposit import Depositor, inside_container, pile_top
 from .population import Population, plan_population
 from .presets import SolverOptions, resolve_solver
@@ -123,10 +123,13 @@ def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.rando
         if on_tick is not None:
             on_tick(sim)
         live = sim.live()
-        pos = sim.qpos(live)[:, :3]
-        top = pile_top(pos, radius[live], sim.speeds(live), slow)
-        near = pos[:, 2] + radius[live] > top - 2 * float(radius.max())
-        rel = dep.tick(dt_tick, top, pos[near], radius[live][near])
+        fixed = np.flatnonzero(sim.status == CEMENTED)  # cemented grains are part of the pile
+        ids = np.concatenate([live, fixed])
+        pos = np.vstack([sim.qpos(live)[:, :3], sim.final_pose[fixed, :3]])
+        speed = np.concatenate([sim.speeds(live), np.zeros(len(fixed))])
+        top = pile_top(pos, radius[ids], speed, slow)
+        near = pos[:, 2] + radius[ids] > top - 2 * float(radius.max())
+        rel = dep.tick(dt_tick, top, pos[near], radius[ids][near])
         if rel is not None:
             sim.release(rel.indices, rel.position, rel.quaternion, rel.velocity)
         sim.step(nstep)
