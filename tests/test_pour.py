@@ -103,3 +103,18 @@ def test_too_small_container_is_refused():
     spec = S.PackSpec(grain_count=10, container=S.Container(size=(0.01, 0.01, 0.1), auto_size=False))
     with pytest.raises(S.SpecError, match="container.size"):
         build_pack(spec)
+
+
+def test_poured_frictional_spheres_solid_fraction_in_published_range():
+    """REFERENCE.md: poured frictional (mu ~0.3-0.6) monodisperse spheres have a solid
+    fraction of ~0.58-0.62. 1000 spheres in a box 12.5 diameters wide; the interior excludes
+    2.5 diameters at walls, floor and top (about 90 grain volumes remain, statistical scatter
+    ~0.01), so the published range itself is the tolerance."""
+    from particula_mj.analysis.porosity import interior_region, mesh_porosity, top_surface
+
+    spec = S.PackSpec(grain_count=1000, seed=2, container=S.Container(size=(1.0, 1.0, 0.7)),
+                      layers=(S.Layer(groups=(S.GrainGroup(friction=0.5),), rest_time=0.2),))
+    p = build_pack(spec)
+    region = interior_region(p, 2.5, top_surface(p))
+    solid = 1 - mesh_porosity(p, region).porosity
+    assert 0.58 <= solid <= 0.62
