@@ -79,10 +79,9 @@ def _fmt(por: dict, key: str) -> str:
     return f"{v['porosity']:.4f} +- {v['uncertainty']:.4f} ({v['method']})"
 
 
-def cmd_run(args: argparse.Namespace) -> int:
-    """Build a pack from a spec (TOML, Particula file, or the default) and write HDF5."""
-    from .sim.protocol import build_pack
-
+def spec_and_output(args: argparse.Namespace) -> tuple[PackSpec, list[str], Path]:
+    """The spec named by ``args.spec`` with ``--seed``/``--set`` applied, its conversion notes,
+    and the checked HDF5 path ``args.out``."""
     spec, notes = load_any_spec(args.spec)
     spec = apply_overrides(spec, args.seed, args.set)
     out = Path(args.out)
@@ -90,6 +89,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         raise SpecError("--out", args.out, "must end in .h5 or .hdf5")
     if not out.parent.exists():
         raise SpecError("--out", args.out, f"folder {str(out.parent)!r} does not exist")
+    return spec, notes, out
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    """Build a pack from a spec (TOML, Particula file, or the default) and write HDF5."""
+    from .sim.protocol import build_pack
+
+    spec, notes, out = spec_and_output(args)
     quiet = args.quiet or not sys.stderr.isatty()
     if not args.quiet:
         for note in notes:
@@ -220,11 +227,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     """Vary one spec field over values with several realizations each; table + HDF5."""
     from .sim.batch import sweep
 
-    spec, _ = load_any_spec(args.spec)
-    spec = apply_overrides(spec, args.seed, args.set)
-    out = Path(args.out)
-    if out.suffix.lower() not in (".h5", ".hdf5"):
-        raise SpecError("--out", args.out, "must end in .h5 or .hdf5")
+    spec, _, out = spec_and_output(args)
     table = sweep(spec, args.parameter, args.values, realizations=args.realizations, backend=args.backend,
                   workers=args.workers, scheduler=args.scheduler, out_dir=args.packs, wall_band=args.wall_band)
     table.save(out)
