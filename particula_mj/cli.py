@@ -258,8 +258,14 @@ def _add_sweep_parser(sub) -> None:
     add_sweep_parser(sub)
 
 
+def _add_render_parser(sub) -> None:
+    from .render import add_render_parser
+
+    add_render_parser(sub)
+
+
 _SUBCOMMANDS: list[Callable] = [_add_run_parser, _add_convert_parser, _add_analyze_parser, _add_export_parser,
-                                _add_sweep_parser, _add_grain_parser]
+                                _add_sweep_parser, _add_grain_parser, _add_render_parser]
 
 
 def build_parser() -> argparse.ArgumentParser:
