@@ -35,8 +35,8 @@ from __future__ import annotations
 import math
 import os
 import time
-from dataclasses import dataclass, field
-from typing import Any, Callable, Sequence
+from dataclasses import dataclass
+from typing import Callable, Sequence
 
 import mujoco
 import numpy as np
@@ -74,11 +74,11 @@ _OVERFLOW_BUDGETS = {
 }
 _OVERFLOW_ITERATIONS = (1 << 9) | (1 << 10)
 
-JAX_JACOBIAN_COPIES = 3
-"""Dense ``nefc x nv`` arrays one impl='jax' world keeps alive at once (the Jacobian in the
-carried Data, its next-step copy and the solver's work arrays): the factor of
-:func:`estimate_jax_footprint`. A planning figure, checked against measured peaks in
-``benchmarks/RESULTS.md``."""
+JAX_JACOBIAN_COPIES = 5
+"""Dense ``nefc x nv`` arrays one impl='jax' world needs at once (the Jacobian in the carried
+Data and the step's and solver's temporaries): the factor of :func:`estimate_jax_footprint`.
+Calibrated with XLA's memory analysis of the compiled chunk (CPU, 100 spheres, B = 1): 5.3
+Jacobians without donating the Data argument, about one less with donation (we donate)."""
 
 
 def _jax_ncon_table() -> dict[tuple[int, int], int]:
@@ -681,7 +681,9 @@ class MjxBatch:
         if impl == "warp":
             self.mx = _quiet_iteration_warnings(self.mx)
         self._compiled = None
-        self._chunk = jax.jit(jax.vmap(self._world_chunk, in_axes=(0, 0, 0, None, None)))
+        # the Data argument is donated: the chunk's output reuses its buffers (one copy of the
+        # impl='jax' dense Jacobian less)
+        self._chunk = jax.jit(jax.vmap(self._world_chunk, in_axes=(0, 0, 0, None, None)), donate_argnums=(0,))
 
     # -- device side: arrays only ------------------------------------------------------------
     def _make_data(self, qpos, qvel):
