@@ -323,7 +323,9 @@ class Shaking:
         frequency: shaking steps (new random targets) per second, Hz.
         duration: longest shaking time per phase, simulated seconds.
         plateau_window: window over which the interior solid fraction must stop rising, s.
-        plateau_tolerance: rise of the solid fraction over the window that counts as a plateau.
+        plateau_tolerance: rise of the solid fraction that counts as a plateau: shaking stops
+            when the mean over the last window exceeds the mean over the window before by less
+            (see particula_mj.sim.compaction).
     """
 
     translational: bool = True
@@ -333,7 +335,7 @@ class Shaking:
     frequency: float = 20.0
     duration: float = 3.0
     plateau_window: float = 0.5
-    plateau_tolerance: float = 0.002
+    plateau_tolerance: float = 0.001
 
     def __post_init__(self):
         _require("amplitude", self.amplitude,
@@ -354,11 +356,12 @@ class Lid:
 
     Attributes:
         enabled: add a lid.
-        mode: 'pressure' (a force actuator pushes with pressure x area) or 'height'
-            (a position servo moves it to ``height``).
-        pressure: Pa, for mode 'pressure'.
+        mode: 'pressure' (a force actuator pushes with pressure x area) or 'height' (the
+            lid is pushed down to ``height``, with at most pressure x area).
+        pressure: Pa; mode 'pressure': the pressure applied; mode 'height': the largest.
         height: metres above the container floor, for mode 'height'.
-        mass: kg; None gives a lid whose weight is 1% of the pressing force.
+        mass: kg (inertia only: the lid's weight is compensated, its actuator sets the
+            force); None gives the mass of a dead weight of pressure x area.
         press_time: longest press phase, simulated seconds.
     """
 
@@ -476,9 +479,13 @@ class PackSpec:
         if self.lid.enabled or self.protocol == "compacted":
             _require("lid.enabled", self.lid.enabled, self.container.open_top,
                      "a lid needs a container with open_top = true")
-        if self.lid.enabled and self.lid.mode == "height":
+        if (self.lid.enabled or self.protocol == "compacted") and self.lid.mode == "height":
             _require("lid.height", self.lid.height, self.lid.height is not None and self.lid.height < self.container.size[2],
                      f"must be below the container height ({self.container.size[2]} m)")
+        if self.protocol in ("dense", "compacted") or any(layer.shake != "none" for layer in self.layers):
+            _require("shaking.translational", self.shaking.translational,
+                     self.shaking.translational or self.shaking.rotational,
+                     "shaking needs translational or rotational motion (or both) to be true")
 
     # -- editing -----------------------------------------------------------------------
     def with_value(self, path: str, value: Any) -> "PackSpec":

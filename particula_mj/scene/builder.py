@@ -6,7 +6,8 @@ Only what a scene calls for is compiled:
   shaking -> a container body on slide (x, y, z) and/or hinge (x, y) joints driven by
   position actuators about its bottom centre;
 * no lid -> no lid body; a lid -> one body on a vertical slide joint with one actuator
-  (a force motor for a prescribed pressure, or a position servo for a prescribed height);
+  (zero force while parked; at press time a force motor, and for a prescribed height a
+  joint limit at that height, see sim.compaction);
 * frictionless grains -> condim 1 contacts; cemented grains -> static geoms (no joint,
   welded to the world, or to the container when it shakes, so they never collide with the
   container or each other);
@@ -181,8 +182,10 @@ def add_shaker_actuators(s: mujoco.MjSpec, kp: float | dict[str, float], kv: flo
 
 
 def lid_mass(lid: Lid, area: float, gravity: float) -> float:
-    """The lid's mass, kg: ``lid.mass``, or a weight of 1 % of pressure x area."""
-    return float(lid.mass) if lid.mass is not None else 0.01 * lid.pressure * area / gravity
+    """The lid's mass, kg: ``lid.mass``, or that of a dead weight of pressure x area (its
+    weight is compensated; the mass sets how it moves, and MuJoCo's contact softness, which
+    is scaled by the compiled masses: a light lid under a large force sinks into grains)."""
+    return float(lid.mass) if lid.mass is not None else lid.pressure * area / gravity
 
 
 def _add_lid(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, opts: SolverOptions, lid: Lid,
@@ -202,7 +205,8 @@ def _add_lid(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, opts: 
                       condim=1 if c.friction == 0 else 3, solref=[opts.solref_timeconst, 1.0],
                       solimp=list(opts.solimp) + [0.5, 2.0], rgba=[0.8, 0.3, 0.2, 0.4])
     g.mass = lid_mass(lid, layout.lid_area, gravity)
-    # one actuator: gain/bias switched at run time between hold (servo) and press (motor)
+    # one actuator, zero force while parked (the lid floats, weight compensated); the press
+    # (sim.compaction) sets its gain/bias at run time
     s.add_actuator(name="lid", target="lid", trntype=mujoco.mjtTrn.mjTRN_JOINT,
                    gainprm=[1.0] + [0] * 9, biasprm=[0] * 10, biastype=mujoco.mjtBias.mjBIAS_AFFINE)
     s.add_exclude(bodyname1="lid", bodyname2="world")
