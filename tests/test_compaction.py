@@ -14,6 +14,7 @@ import math
 import mujoco
 import numpy as np
 import pytest
+from scipy.spatial import ConvexHull
 
 from particula_mj import spec as S
 from particula_mj.pack import ContainerGeometry
@@ -72,6 +73,18 @@ def test_interior_estimate_is_exact_on_a_simple_cubic_lattice():
     out = interior_solid_fraction(c, g, np.full(len(g), math.pi / 6 * d ** 3))
     assert out.solid_fraction == pytest.approx(math.pi / 6, rel=1e-9)
     assert out.top == pytest.approx(n * d)
+
+
+def test_interior_counts_the_solid_mujoco_collides():
+    from particula_mj.grains.shapes import make_grain
+    from particula_mj.sim.monitor import collision_volumes
+
+    sphere = make_grain(S.GrainShape(kind="sphere"), 1.0, 0)
+    perlin = make_grain(S.GrainShape(kind="perlin", amplitude=0.2, max_hull_vertices=32), 1.0, 0)
+    v = collision_volumes((sphere, perlin), np.array([0, 1]), np.array([0.01, 0.02]))
+    assert v[0] == pytest.approx(math.pi / 6 * 0.01 ** 3)
+    hulls = sum(ConvexHull(p.vertices).volume for p in perlin.parts)
+    assert v[1] == pytest.approx(hulls * 0.02 ** 3)
 
 
 # -- protocols ---------------------------------------------------------------------------

@@ -79,6 +79,7 @@ from __future__ import annotations
 
 import math
 import warnings
+import weakref
 from dataclasses import dataclass, field
 
 import mujoco
@@ -88,7 +89,7 @@ from ..pack import LID_ID, LidState
 from ..scene import builder
 from ..spec import Lid, Shaking
 from .cpu import CEMENTED, PARKED, RELEASED, Simulation
-from .monitor import interior_solid_fraction
+from .monitor import collision_volumes, interior_solid_fraction
 from .population import Population
 from .presets import SolverOptions
 
@@ -109,8 +110,10 @@ LID_GAP = 0.1
 LID_HOLD_DAMPING = 0.1
 """Lid damping once its force is fully applied (reached with a decay time LID_RAMP), as a
 fraction of the approach damping."""
-LID_FORCE_TOLERANCE = 0.002
-"""The lid counts as still when its damping force is below this fraction of its target force."""
+LID_FORCE_TOLERANCE = 0.005
+"""The lid counts as still when its damping force is below this fraction of its target force
+(0.002 was not reached within 2 s on 500 frictional spheres at 1 kPa: the loaded pack creeps
+at ~0.6 mm/s, MuJoCo's friction being soft)."""
 LID_HEIGHT_TOLERANCE = 0.01
 """Height mode: the lid counts as at its height within this many mean diameters."""
 
@@ -343,10 +346,22 @@ def _grains_in_container_frame(sim: Simulation, shaker: Shaker | None) -> tuple[
     return pos, ids
 
 
+_VOLUMES: "weakref.WeakKeyDictionary[Population, np.ndarray]" = weakref.WeakKeyDictionary()
+
+
+def _collided_volumes(pop: Population) -> np.ndarray:
+    """(n,) volumes of the solids MuJoCo collides (:func:`.monitor.collision_volumes`), cached
+    per population."""
+    v = _VOLUMES.get(pop)
+    if v is None:
+        v = _VOLUMES[pop] = collision_volumes(pop.shapes, pop.shape_id, pop.diameter)
+    return v
+
+
 def interior(sim: Simulation, shaker: Shaker | None = None):
     """Interior solid fraction of the current state (:mod:`.monitor`)."""
     pos, ids = _grains_in_container_frame(sim, shaker)
-    return interior_solid_fraction(sim.pop.container, pos, sim.pop.volume[ids])
+    return interior_solid_fraction(sim.pop.container, pos, _collided_volumes(sim.pop)[ids])
 
 
 def escaped(sim: Simulation, shaker: Shaker | None = None) -> int:

@@ -16,7 +16,11 @@ the highest grain top (centroid height + equivalent radius) is taken, and the su
 median of those cell maxima. A few grains perched on the surface do not move it.
 
 **Solid volume in the region.** Each grain counts as its volume-equivalent sphere (radius
-``(3V / 4 pi)^(1/3)``, same volume as the grain). The share of a sphere of radius ``r`` whose
+``(3V / 4 pi)^(1/3)``), ``V`` the volume of the solid MuJoCo collides (:func:`collision_volumes`:
+the exact primitive, or the sum of the convex parts' hull volumes). That is not always the
+grain's nominal volume: a Perlin grain of amplitude 0.2 capped at 32 hull vertices collides
+as a hull of 0.468 d^3 against its mesh's 0.524 d^3, and counting the mesh volume made the
+interior look 0.08 denser than it is. The share of a sphere of radius ``r`` whose
 centre is at ``c`` lying in the slab ``a <= x <= b`` is ``G((b - c) / r) - G((a - c) / r)``
 with ``G(t) = (2 + 3t - t^3) / 4`` on [-1, 1] (clamped outside); the share inside the region
 is the product of the three axes' slab shares (box) or of the radial and vertical shares
@@ -32,6 +36,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial import ConvexHull
 
 from ..pack import ContainerGeometry
 
@@ -65,6 +70,26 @@ class Interior:
     @property
     def porosity(self) -> float:
         return 1.0 - self.solid_fraction
+
+
+def shape_collision_volume(grain) -> float:
+    """Volume of the solid MuJoCo collides for a unit shape, m^3: the exact primitive, or
+    the sum of its convex parts' hull volumes (exact when the parts do not overlap)."""
+    if grain.primitive is not None or not grain.parts:
+        from ..grains.metrics import grain_metrics
+
+        return float(grain_metrics(grain).volume)
+    return float(sum(ConvexHull(p.vertices).volume for p in grain.parts))
+
+
+def collision_volumes(shapes, shape_id: np.ndarray, scale: np.ndarray) -> np.ndarray:
+    """(n,) collided volume of every grain, m^3 (:func:`shape_collision_volume` x scale^3).
+
+    Args:
+        shapes: unit shapes; shape_id: (n,) index into them; scale: (n,) diameters, m.
+    """
+    unit = np.array([shape_collision_volume(g) for g in shapes])
+    return unit[np.asarray(shape_id)] * np.asarray(scale, float) ** 3
 
 
 def _share(t: np.ndarray) -> np.ndarray:
@@ -151,10 +176,10 @@ def interior_solid_fraction(c: ContainerGeometry, pos: np.ndarray, volume: np.nd
 
 def pack_interior(pack, wall_band: float = WALL_BAND, top_band: float = TOP_BAND) -> Interior:
     """:func:`interior_solid_fraction` of a built :class:`~particula_mj.pack.Pack` (active
-    grains; with a lid, the top is capped at the lid's lower face)."""
+    grains, their collided volumes; with a lid, the top is capped at the lid's lower face)."""
     act = np.asarray(pack.active, bool)
     pos = pack.position[act]
-    vol = pack.volume[act]
+    vol = collision_volumes(pack.shapes, pack.shape_id, pack.scale)[act]
     top = None
     if pack.lid is not None and np.isfinite(pack.lid.height):
         r = np.cbrt(3.0 * vol / (4.0 * math.pi))
@@ -163,4 +188,4 @@ def pack_interior(pack, wall_band: float = WALL_BAND, top_band: float = TOP_BAND
 
 
 __all__ = ["Interior", "WALL_BAND", "TOP_BAND", "slab_share", "top_surface", "interior_solid_fraction",
-           "pack_interior"]
+           "pack_interior", "collision_volumes", "shape_collision_volume"]
