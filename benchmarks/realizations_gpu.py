@@ -49,6 +49,19 @@ def _backend():
         spec.loader.exec_module(mod)
     return sys.modules[name]
 
+
+def _pour():
+    """particula_mj/sim/mjx_pour.py loaded by path (its device side needs mjx_backend only)."""
+    import importlib.util
+    _backend()
+    name = "particula_mj_mjx_pour"
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, ROOT / "particula_mj" / "sim" / "mjx_pour.py")
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[name] = mod
+        spec.loader.exec_module(mod)
+    return sys.modules[name]
+
 RADIUS = 0.01          # m, sphere radius (DESIGN's measured 1000-sphere pour)
 TIMESTEP = 0.004       # s
 POUR_TIME = 3.0        # s simulated: a 1000-sphere CPU pour is at rest after ~3 s
@@ -302,6 +315,97 @@ def table(results):
     return "\n".join(lines)
 
 
+def mjx_check(folder: Path, out: Path, impl: str) -> dict:
+    """Pour a batch staged on the host by ``run_specs_mjx``'s planner (scene.mjb, staged.npz
+    in ``folder``, written here by :func:`prepare_check`) until rest; the final qpos go to
+    ``out/mjx_check.npz`` for :func:`compare_check` to turn into packs."""
+    import jax  # noqa: F401
+    import mujoco
+    mb, mp_ = _backend(), _pour()
+    m = mujoco.MjModel.from_binary_path(str(folder / "scene.mjb"))
+    z = np.load(folder / "staged.npz")
+    st = mb.StagedPour(z["qpos"], z["qvel"], mb.ReleaseSchedule(z["release_step"], float(z["vcap"])),
+                       float(z["cell"]), tuple(int(v) for v in z["grid"]), float(z["top"]))
+    t0 = time.perf_counter()
+    batch = mb.MjxBatch(m, st.qpos.shape[0], impl=impl, chunk_steps=int(z["chunk"]))
+    res = mp_.pour_until_rest(batch, st, settle_speed=float(z["settle_speed"]), max_time=float(z["max_time"]),
+                              min_time=float(z["min_time"]))
+    wall = time.perf_counter() - t0
+    np.savez(out / "mjx_check.npz", qpos=res.qpos, steps=res.steps, at_rest=res.at_rest, max_speed=res.max_speed,
+             wall=wall, impl=impl)
+    rec = dict(impl=impl, B=int(st.qpos.shape[0]), nq=int(m.nq), steps=res.steps, sim_time=res.sim_time,
+               at_rest=res.at_rest, wall_s=wall, first_chunk_s=res.wall["compile"], **res.diagnostics)
+    (out / "mjx_check.json").write_text(json.dumps(rec, indent=1, default=float))
+    return rec
+
+
+def check_spec(grains: int = 250):
+    """The small scene of the backend check: constant 1 cm spheres, loose pour, auto-sized box."""
+    from particula_mj import spec as S
+    return S.PackSpec(name="mjx_check", grain_count=grains, seed=8, layers=(S.Layer(rest_time=0.1),),
+                      container=S.Container(size=(1.0, 1.0, 0.5)), solver=S.SolverSettings(max_layer_time=10.0))
+
+
+def prepare_check(folder: Path, realizations: int, grains: int) -> None:
+    """Host (needs the package): plan the MJX batch of ``realizations`` of :func:`check_spec`
+    with run_specs_mjx's planner and write the model and staged pour for :func:`mjx_check`."""
+    import mujoco
+    from particula_mj.sim import mjx_pour as mp_
+    from particula_mj.sim.batch import realization_specs
+    folder.mkdir(parents=True, exist_ok=True)
+    plan = mp_.plan_batch(realization_specs(check_spec(grains), realizations), "warp")
+    mujoco.mj_saveModel(plan.mjx_model, str(folder / "scene.mjb"), None)
+    st = plan.staged
+    np.savez(folder / "staged.npz", qpos=st.qpos, qvel=st.qvel, release_step=st.schedule.release_step,
+             vcap=st.schedule.max_fall_speed, cell=st.cell, grid=np.array(st.grid), top=st.top,
+             chunk=max(1, int(round(mp_.CHUNK_SECONDS / plan.opts.timestep))), settle_speed=plan.opts.settle_speed,
+             max_time=plan.opts.max_layer_time, min_time=plan.specs[0].layers[0].rest_time)
+
+
+def compare_check(result: Path, realizations: int, grains: int, wall_band: float, workers: int) -> dict:
+    """Host: packs and summaries from the device's final qpos, versus backend 'cpu' packs of
+    the same specs; mean, std and 95% CI of the porosities of each backend."""
+    from particula_mj.sim import mjx_pour as mp_
+    from particula_mj.sim.batch import METRICS, SweepTable, realization_specs, run_specs, summarize
+    specs = realization_specs(check_spec(grains), realizations)
+    z = np.load(result)
+    plan = mp_.plan_batch(specs, "warp")
+    packs = mp_.finish_packs(plan, z["qpos"], {"steps": int(z["steps"])})
+    mjx = [summarize(p, float(z["wall"]) / len(packs), wall_band) for p in packs]
+    cpu = run_specs(specs, "cpu", workers=workers, wall_band=wall_band)
+    raw = {m: np.array([[getattr(s, m) for s in mjx], [getattr(s, m) for s in cpu]], float) for m in METRICS}
+    table = SweepTable("backend", ("mjx-" + str(z["impl"]), "cpu"), raw, np.array([[s.seed for s in mjx]] * 2))
+    print(table.format(), flush=True)
+    rows = table.to_rows()
+    for r in rows:
+        print({k: round(v, 4) if isinstance(v, float) else v for k, v in r.items()}, flush=True)
+    return dict(rows=rows, raw={m: v.tolist() for m, v in raw.items()})
+
+
+def _cpu_pour_wall(args):
+    n, pour_steps = args
+    return cpu_pour(n, pour_steps)["pour_wall_s"]
+
+
+def cpu_pool(ns, workers: int, pour_steps: int, out: Path | None = None) -> list[dict]:
+    """``workers`` CPU pours of each N at once in a process pool (one per core): measured
+    realizations per hour of the whole host."""
+    recs = []
+    with mp.get_context("spawn").Pool(workers) as pool:
+        pool.map(_cpu_pour_wall, [(8, 50)] * workers)  # warm the workers (imports)
+        for n in ns:
+            t0 = time.perf_counter()
+            walls = pool.map(_cpu_pour_wall, [(n, pour_steps)] * workers)
+            wall = time.perf_counter() - t0
+            rec = dict(impl="cpu-pool", N=n, workers=workers, pours=workers, wall_s=wall,
+                       mean_pour_s=float(np.mean(walls)), realizations_per_hour=workers * 3600.0 / wall)
+            print(json.dumps(rec), flush=True)
+            recs.append(rec)
+            if out is not None:
+                (out / "cpu_pool.json").write_text(json.dumps(recs, indent=1))
+    return recs
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--budget-s", type=float, default=470.0, help="wall seconds for the GPU plan")
@@ -309,9 +413,30 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true", help="tiny plan for a CPU check")
     ap.add_argument("--no-cpu", action="store_true", help="skip the CPU MuJoCo baseline")
     ap.add_argument("--out", default=os.environ.get("OUT", "out"))
+    ap.add_argument("--mjx-check", metavar="DIR", help="only pour the host-staged batch in DIR (scene.mjb, staged.npz)")
+    ap.add_argument("--impl", default="warp", help="impl for --mjx-check")
+    ap.add_argument("--cpu-pool", type=int, default=0, metavar="W",
+                    help="only time W CPU pours at once per N in a W-process pool")
+    ap.add_argument("--prepare-check", metavar="DIR", help="host: stage the backend check's batch into DIR")
+    ap.add_argument("--compare-check", metavar="NPZ", help="host: compare the device's mjx_check.npz with backend cpu")
+    ap.add_argument("--check-realizations", type=int, default=16)
+    ap.add_argument("--check-grains", type=int, default=250)
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    if args.prepare_check:
+        return prepare_check(Path(args.prepare_check), args.check_realizations, args.check_grains)
+    if args.compare_check:
+        rec = compare_check(Path(args.compare_check), args.check_realizations, args.check_grains, 1.0, os.cpu_count() or 1)
+        (out / "mjx_vs_cpu.json").write_text(json.dumps(rec, indent=1, default=float))
+        return
+    if args.mjx_check or args.cpu_pool:
+        if args.mjx_check:
+            print("mjx_check:", json.dumps(mjx_check(Path(args.mjx_check), out, args.impl), default=float), flush=True)
+        if args.cpu_pool:
+            steps = int(math.ceil(round(POUR_TIME / TIMESTEP) / CHUNK) * CHUNK)
+            cpu_pool((100, 250, 500, 1000), args.cpu_pool, steps, out)
+        return
     t_begin = time.perf_counter()
     plan = QUICK_PLAN if args.quick else PLAN
     pour_steps = 100 if args.quick else int(round(POUR_TIME / TIMESTEP))

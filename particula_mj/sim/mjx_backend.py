@@ -967,9 +967,20 @@ def toy_sphere_box(radii: Sequence[float], half_extent: tuple[float, float] = (0
     return spec.compile()
 
 
+# --- PackSpecs (sim/batch.py's backend='mjx'): see sim/mjx_pour.py --------------------------
+
+def run_specs_mjx(specs, out_dir=None, wall_band: float = 4.0, **kwargs):
+    """Build PackSpecs with MJX, the realizations of one spec as one batch (see
+    :func:`particula_mj.sim.mjx_pour.run_specs_mjx`, which this forwards to)."""
+    from .mjx_pour import run_specs_mjx as _run
+
+    return _run(specs, out_dir=out_dir, wall_band=wall_band, **kwargs)
+
+
 __all__ = [
     "IMPLS", "JAX_JACOBIAN_COPIES", "candidate_pairs", "check_mjx_compatible", "JaxFootprint",
     "estimate_jax_footprint", "device_memory_bytes", "check_jax_fits", "WarpBudget", "warp_budget",
     "BudgetOverflow", "SimulationDiverged", "GrainLayout", "grain_layout", "ReleaseSchedule",
     "world_rngs", "StagedPour", "stage_pour", "grain_poses", "BatchResult", "MjxBatch", "toy_sphere_box",
+    "run_specs_mjx",
 ]

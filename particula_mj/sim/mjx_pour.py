@@ -1,0 +1,366 @@
+"""PackSpecs -> packs through MJX: the realizations of one spec poured as one batch.
+
+:func:`run_specs_mjx` is what ``sim/batch.py`` calls for ``backend='mjx'``. Specs that differ
+only by their seed (the realizations of one spec) become one MJX batch, one world each:
+
+1. host, CPU builder: the population (``plan_population``) and the MuJoCo scene
+   (``scene_layout`` / ``new_scene`` / ``add_grains``) of the group's first spec, every grain
+   added and marked released (collisions and gravity on, no parking);
+2. host: :func:`~.mjx_backend.check_mjx_compatible`, and each world staged with
+   :func:`~.mjx_backend.stage_pour` from its own spec's seed (so a world's pack depends on its
+   spec, not on the batch it ran in);
+3. device: :func:`pour_until_rest` steps the batch until every world is at rest (fastest
+   released grain below the settle speed at the ends of two chunks in a row) or the spec's
+   ``solver.max_layer_time`` has passed (an error, as on the CPU);
+4. host: one CPU ``mj_forward`` per world with the final state gives the contacts (float64),
+   and the pack is assembled and checked exactly as the CPU pour's (``assemble_pack`` /
+   ``check_pack``) and summarised with ``batch.summarize``.
+
+What does not batch is refused with a ValueError before anything runs: populations that
+differ in structure between realizations (non-constant size distributions, random shapes),
+several layers, cementing or disappearing layers, shaking and lids (use backend 'cpu').
+
+:func:`pour_until_rest` needs only ``mjx_backend`` (numpy, mujoco, jax): this module can be
+loaded by its file path after ``mjx_backend`` (``benchmarks/realizations_gpu.py`` does so on
+the device machine, which lacks the package's other dependencies).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field, replace
+from typing import Any, Sequence
+
+import mujoco
+import numpy as np
+
+try:
+    from . import mjx_backend as mb
+except ImportError:  # loaded by path (benchmarks/realizations_gpu.py): mjx_backend too
+    import sys
+
+    mb = sys.modules["particula_mj_mjx_backend"]
+
+REST_CHUNKS = 2
+"""Consecutive chunk ends with every world's fastest grain below the settle speed = at rest."""
+CHUNK_SECONDS = 0.05
+"""Simulated seconds per jitted chunk (NaN / budget checks and the rest test in between)."""
+WALL_CLEARANCE = 0.02
+"""Staging lattice clearance from the walls, in largest grain diameters."""
+
+
+# --- device side: mjx_backend only -------------------------------------------------------------
+
+@dataclass
+class PourResult:
+    """Outcome of :func:`pour_until_rest`.
+
+    Attributes:
+        qpos, qvel: (B, nq), (B, nv) final states (float64 copies of the device's float32).
+        steps: steps taken.
+        sim_time: simulated seconds.
+        at_rest: every world at rest at the end.
+        max_speed: (B,) fastest released grain of each world at the end, m/s.
+        wall: seconds: 'compile' (first chunk, JIT and kernel builds included), 'run' (all).
+        diagnostics: peak Warp contacts / constraint rows, chunks, segments.
+    """
+
+    qpos: np.ndarray
+    qvel: np.ndarray
+    steps: int
+    sim_time: float
+    at_rest: bool
+    max_speed: np.ndarray
+    wall: dict[str, float]
+    diagnostics: dict[str, Any] = field(default_factory=dict)
+
+
+def pour_until_rest(batch: "mb.MjxBatch", staged: "mb.StagedPour", *, settle_speed: float, max_time: float,
+                    min_time: float = 0.0, segment_time: float = 0.25) -> PourResult:
+    """Step a staged batch until every world is at rest, or ``max_time`` simulated seconds.
+
+    The first segment covers the release of the last layer and its fall through the column
+    (plus ``min_time``); then segments of ``segment_time`` s follow until the fastest released
+    grain of every world has been below ``settle_speed`` at the ends of :data:`REST_CHUNKS`
+    chunks in a row. A segment continues the previous one's state (held grains sit at their
+    staged poses, so the staged qpos carries on as the hold pose).
+
+    Args:
+        batch: the MJX batch (its ``chunk_steps`` sets the check interval).
+        staged: staged initial states and release schedule (:func:`~.mjx_backend.stage_pour`).
+        settle_speed: m/s.
+        max_time: simulated seconds before giving up (the result then has ``at_rest`` False).
+        min_time: simulated seconds to run at least after the last release.
+        segment_time: simulated seconds per further segment.
+
+    Returns:
+        The final states.
+
+    Raises:
+        BudgetOverflow, SimulationDiverged: from the batch.
+    """
+    dt = float(batch.model.opt.timestep)
+    top = staged.top
+    fall = top / staged.schedule.max_fall_speed if math.isfinite(staged.schedule.max_fall_speed) else \
+        math.sqrt(2 * top / max(-float(batch.model.opt.gravity[2]), 1e-9))
+    first = staged.schedule.last_release + int(math.ceil((1.2 * fall + min_time) / dt))
+    seg = max(batch.chunk_steps, int(round(segment_time / dt)))
+    max_steps = int(math.ceil(max_time / dt))
+    qpos, qvel = staged.qpos, staged.qvel
+    release = staged.schedule.release_step.astype(np.int64)
+    done, calm, nseg = 0, 0, 0
+    peaks = {"peak_nacon": 0, "peak_nefc": 0}
+    wall = {"compile": math.nan, "run": 0.0}
+    speed = np.full(batch.nworld, np.inf)
+    while True:
+        n = min(first if nseg == 0 else seg, max(max_steps - done, batch.chunk_steps))
+        sched = mb.ReleaseSchedule(np.maximum(release - done, 0).astype(np.int32), staged.schedule.max_fall_speed)
+        res = batch.run(qpos, qvel, sched, nsteps=n)
+        if nseg == 0:
+            wall["compile"] = res.wall.get("first_chunk", math.nan)
+        wall["run"] += res.wall["run"] + res.wall["init"]
+        nseg += 1
+        done += res.steps
+        qpos, qvel = res.qpos, res.qvel
+        if res.diagnostics["peak_nacon"]:
+            peaks["peak_nacon"] = max(peaks["peak_nacon"], int(max(res.diagnostics["peak_nacon"])))
+            peaks["peak_nefc"] = max(peaks["peak_nefc"], int(np.max(np.stack(res.diagnostics["peak_nefc"]))))
+        for s in res.diagnostics["max_speed"]:
+            speed = np.asarray(s, float)
+            calm = calm + 1 if bool(np.all(speed < settle_speed)) else 0
+        if calm >= REST_CHUNKS or done >= max_steps:
+            break
+    return PourResult(qpos, qvel, done, done * dt, calm >= REST_CHUNKS, speed, wall,
+                      dict(peaks, segments=nseg, chunk_steps=batch.chunk_steps))
+
+
+# --- host side: specs, scene, packs ----------------------------------------------------------
+
+def _cpu_only(what: str) -> ValueError:
+    return ValueError(f"backend 'mjx' cannot batch {what}; use backend 'cpu' (or 'dask') for such specs")
+
+
+def check_batchable(spec) -> None:
+    """Refuse a spec whose realizations cannot share one MJX model, or whose protocol does
+    not batch.
+
+    Raises:
+        ValueError: names the reason and suggests backend 'cpu'.
+    """
+    from .population import RANDOM_SHAPE_KINDS
+
+    if spec.protocol != "loose":
+        raise _cpu_only(f"protocol '{spec.protocol}' (shaking{' and a lid' if spec.protocol == 'compacted' else ''}):"
+                        " only the 'loose' pour is expressed as a batched staged pour")
+    if spec.lid.enabled:
+        raise _cpu_only("a lid (lid.enabled = true)")
+    if len(spec.layers) != 1:
+        raise _cpu_only(f"{len(spec.layers)} layers: the staged pour releases one population in one column")
+    layer = spec.layers[0]
+    if layer.shake != "none":
+        raise _cpu_only(f"layer '{layer.name}' with shake = '{layer.shake}'")
+    if layer.cement or layer.disappear:
+        raise _cpu_only(f"layer '{layer.name}' that {'cements' if layer.cement else 'disappears'}")
+    for g in layer.groups:
+        where = f"layer '{layer.name}' group '{g.name}'"
+        if g.size.kind != "constant":
+            raise _cpu_only(
+                f"{where}: size distribution '{g.size.kind}' (every realization draws other diameters, so the "
+                "populations differ in structure and cannot share one MJX model; only 'constant' sizes batch)")
+        if g.shape.kind in RANDOM_SHAPE_KINDS:
+            raise _cpu_only(
+                f"{where}: random shape kind '{g.shape.kind}' (every realization draws other meshes, which are "
+                "part of the MJX model structure)")
+
+
+def _group_key(spec) -> str:
+    return repr(replace(spec, seed=0))
+
+
+def group_specs(specs: Sequence) -> list[list[int]]:
+    """Indices of ``specs`` grouped by everything but the seed (first-seen order)."""
+    groups: dict[str, list[int]] = {}
+    for i, s in enumerate(specs):
+        groups.setdefault(_group_key(s), []).append(i)
+    return list(groups.values())
+
+
+@dataclass
+class BatchPlan:
+    """Host-side state of one MJX batch (see :func:`plan_batch`).
+
+    Attributes:
+        specs: the batch's specs, one a world.
+        pop, opts, layout: population, solver options, scene layout (of the first spec).
+        mjspec: the scene (every grain added, released).
+        model: the compiled CPU model (float64, used for the contacts).
+        mjx_model: the model handed to MJX (sleeping off).
+        staged: staged pour, world i from ``specs[i].seed``.
+    """
+
+    specs: list
+    pop: Any
+    opts: Any
+    layout: Any
+    mjspec: mujoco.MjSpec
+    model: mujoco.MjModel
+    mjx_model: mujoco.MjModel
+    staged: "mb.StagedPour"
+
+    @property
+    def nworld(self) -> int:
+        return len(self.specs)
+
+
+def _footprint(container, clearance: float) -> tuple[float, float]:
+    if container.kind == "cylinder":
+        h = container.size[0] / 2 / math.sqrt(2) - clearance
+        return h, h
+    return container.size[0] / 2 - clearance, container.size[1] / 2 - clearance
+
+
+def plan_batch(specs: Sequence, impl: str) -> BatchPlan:
+    """Build the scene of a batch of specs that differ only by seed and stage every world.
+
+    Raises:
+        ValueError: a spec that does not batch (:func:`check_batchable`), specs that differ by
+            more than the seed, or a pair of geoms ``impl`` cannot collide.
+    """
+    from ..scene import builder
+    from .cpu import RELEASED, Simulation
+    from .population import plan_population
+    from .presets import resolve_solver
+
+    specs = list(specs)
+    for s in specs:
+        check_batchable(s)
+    if len({_group_key(s) for s in specs}) != 1:
+        raise ValueError("one MJX batch holds specs that differ only by their seed")
+    spec = specs[0]
+    pop = plan_population(spec)
+    opts = resolve_solver(spec.solver, float(pop.diameter.min()), spec.gravity)
+    layout = builder.scene_layout(pop, opts.drop_height, False)
+    mjs = builder.new_scene(pop, opts, spec.gravity, None, None, layout)
+    idx = np.arange(pop.n)
+    builder.add_grains(mjs, pop, idx, opts, layout)
+    builder.set_released_in_spec(mjs, idx)
+    sim = Simulation(pop, opts, mjs, layout)
+    sim.status[:] = RELEASED
+    sim._index()  # noqa: SLF001  (every grain live: the pack's contacts and poses)
+    model = sim.model
+    mjx_model = mjs.compile()
+    mjx_model.opt.enableflags &= ~int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+    mb.check_mjx_compatible(mjx_model, impl)
+    d_max = float(2 * pop.radius.max())
+    half = _footprint(pop.container, WALL_CLEARANCE * d_max)
+    drop = opts.drop_height * float(pop.diameter.mean())
+    lay = mb.grain_layout(mjx_model)
+    worlds = [mb.stage_pour(mjx_model, int(s.seed), 1, half_extent=half, z_start=float(pop.container.size[2]),
+                            drop_height=drop, rate=opts.deposition_rate, layout=lay) for s in specs]
+    staged = mb.StagedPour(np.concatenate([w.qpos for w in worlds]), np.concatenate([w.qvel for w in worlds]),
+                           mb.ReleaseSchedule(np.concatenate([w.schedule.release_step for w in worlds]),
+                                              worlds[0].schedule.max_fall_speed),
+                           worlds[0].cell, worlds[0].grid, worlds[0].top)
+    plan = BatchPlan(specs, pop, opts, layout, mjs, model, mjx_model, staged)
+    plan._sim = sim  # type: ignore[attr-defined]
+    return plan
+
+
+def finish_packs(plan: BatchPlan, qpos: np.ndarray, provenance: dict | None = None) -> list:
+    """One Pack per world from final ``qpos`` (B, nq): contacts by a CPU ``mj_forward``
+    (float64, every grain awake), assembled and checked as the CPU pour's packs.
+
+    Raises:
+        RuntimeError: a grain ended outside the container (``check_pack``).
+    """
+    from .. import __version__
+    from .protocol import assemble_pack, check_pack
+
+    sim = plan._sim  # type: ignore[attr-defined]
+    packs = []
+    for w, spec in enumerate(plan.specs):
+        mujoco.mj_resetData(sim.model, sim.data)
+        sim.data.qpos[:] = qpos[w]
+        sim.data.qvel[:] = 0.0
+        prov = {"seed": spec.seed, "particula_mj": __version__, "mujoco": mujoco.__version__,
+                "numpy": np.__version__, "solver": plan.opts.to_dict(), "backend": "mjx", "world": w,
+                "batch_size": plan.nworld, **(provenance or {})}
+        pack = assemble_pack(spec, sim, prov, None)
+        prov.update(check_pack(pack, plan.pop.radius))
+        packs.append(pack)
+    return packs
+
+
+def _default_impl() -> str:
+    try:
+        import jax
+
+        return "warp" if jax.devices()[0].platform == "gpu" else "jax"
+    except Exception:  # noqa: BLE001
+        return "jax"
+
+
+def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float = 4.0, impl: str | None = None,
+                  max_batch: int | None = None, chunk_time: float = CHUNK_SECONDS,
+                  budget: "mb.WarpBudget | None" = None) -> list:
+    """Build every spec with MJX, the realizations of one spec batched; results in input order.
+
+    Args:
+        specs: the packs to build (see the module docstring for what batches).
+        out_dir: folder to write the packs to (None: not written).
+        wall_band: interior band for the summaries, mean diameters.
+        impl: 'warp' (default where JAX sees a GPU) or 'jax' (default elsewhere).
+        max_batch: most worlds per batch (None: a whole group of realizations).
+        chunk_time: simulated seconds per jitted chunk.
+        budget: impl='warp' budgets (default :func:`~.mjx_backend.warp_budget`).
+
+    Returns:
+        One :class:`~.batch.Summary` per spec.
+
+    Raises:
+        ValueError: a spec that does not batch (the message says why and suggests 'cpu').
+        LayerNotSettled: a batch not at rest after ``solver.max_layer_time``.
+    """
+    from pathlib import Path
+
+    from .batch import summarize
+    from .protocol import LayerNotSettled
+
+    impl = impl or _default_impl()
+    if impl not in mb.IMPLS:
+        raise ValueError(f"impl = {impl!r}: must be one of {', '.join(mb.IMPLS)}")
+    specs = list(specs)
+    for s in specs:
+        check_batchable(s)
+    out: list = [None] * len(specs)
+    for group in group_specs(specs):
+        step = max_batch or len(group)
+        for k in range(0, len(group), step):
+            ids = group[k:k + step]
+            t0 = time.perf_counter()
+            plan = plan_batch([specs[i] for i in ids], impl)
+            t_plan = time.perf_counter() - t0
+            chunk = max(1, int(round(chunk_time / plan.opts.timestep)))
+            batch = mb.MjxBatch(plan.mjx_model, plan.nworld, impl=impl, chunk_steps=chunk, budget=budget)
+            rest = plan.specs[0].layers[0].rest_time
+            res = pour_until_rest(batch, plan.staged, settle_speed=plan.opts.settle_speed,
+                                  max_time=plan.opts.max_layer_time, min_time=rest)
+            if not res.at_rest:
+                raise LayerNotSettled(
+                    f"MJX batch of {plan.nworld} world(s): not at rest after {res.sim_time:.2f} s simulated (fastest "
+                    f"grain {float(res.max_speed.max()):.3g} m/s, settle speed {plan.opts.settle_speed:.3g} m/s): "
+                    "raise solver.max_layer_time or solver.settle_speed")
+            t1 = time.perf_counter()
+            prov = {"mjx": {"impl": impl, "steps": res.steps, "simulated_time": res.sim_time,
+                            "chunk_steps": chunk, "wall": res.wall, **res.diagnostics},
+                    "steps": res.steps, "simulated_time": res.sim_time}
+            packs = finish_packs(plan, res.qpos, prov)
+            wall = (t_plan + res.wall["run"]) / plan.nworld + (time.perf_counter() - t1) / plan.nworld
+            for i, pack in zip(ids, packs):
+                path = ""
+                if out_dir:
+                    path = str(Path(out_dir) / f"{specs[i].name}_seed{specs[i].seed}.h5")
+                    pack.save(path)
+                out[i] = summarize(pack, wall, wall_band, path)
+    return out

@@ -1,0 +1,65 @@
+"""backend='mjx' from PackSpecs (sim/mjx_pour.py): impl='jax' on the CPU with a tiny scene.
+
+One JIT compile of a 7-sphere scene (~30-40 s on a 2-core machine). The Warp path needs CUDA;
+its check against the CPU pour runs on the device (benchmarks/realizations_gpu.py --mjx-check).
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from particula_mj import spec as S
+from particula_mj.sim import mjx_pour as mp
+from particula_mj.sim.batch import realization_specs, run_specs
+
+
+def tiny_spec(**kw):
+    base = dict(name="tiny", grain_count=7, seed=5, layers=(S.Layer(rest_time=0.05),),
+                container=S.Container(size=(0.04, 0.04, 0.03), auto_size=False),
+                solver=S.SolverSettings(max_layer_time=3.0))
+    base.update(kw)
+    return S.PackSpec(**base)
+
+
+def test_mjx_jax_pour_gives_finite_summaries_and_grains_inside(tmp_path):
+    specs = realization_specs(tiny_spec(), 2)
+    out = run_specs(specs, backend="mjx", out_dir=str(tmp_path), wall_band=0.5)
+    assert [s.seed for s in out] == [s.seed for s in specs]
+    from particula_mj.pack import Pack
+
+    packs = [Pack.load(s.path) for s in out]
+    for s, p in zip(out, packs):
+        assert s.n_grains == 7
+        assert math.isfinite(s.porosity_bulk) and 0.2 < s.porosity_bulk < 0.95
+        assert math.isfinite(s.max_penetration_over_d) and s.max_penetration_over_d < 0.05
+        assert p.provenance["backend"] == "mjx" and p.provenance["mjx"]["impl"] == "jax"
+        hx, hy, hz = p.container.size[0] / 2, p.container.size[1] / 2, p.container.size[2]
+        r = p.bounding_radius()
+        assert (np.abs(p.position[:, 0]) + r <= hx + 1e-4).all()
+        assert (np.abs(p.position[:, 1]) + r <= hy + 1e-4).all()
+        assert (p.position[:, 2] - r >= -1e-4).all() and (p.position[:, 2] <= hz).all()
+        assert len(p.contacts) > 0  # resting grains touch the floor and each other
+    # the two worlds were staged from their own seeds: different packs
+    assert not np.allclose(packs[0].position, packs[1].position)
+
+
+@pytest.mark.parametrize("change, match", [
+    (dict(layers=(S.Layer(groups=(S.GrainGroup(size=S.SizeDistribution(kind="uniform", low=0.008, high=0.012)),)),)),
+     "size distribution 'uniform'.*backend 'cpu'"),
+    (dict(layers=(S.Layer(groups=(S.GrainGroup(shape=S.GrainShape(kind="perlin")),)),)),
+     "random shape kind 'perlin'.*backend 'cpu'"),
+    (dict(protocol="dense"), "protocol 'dense'.*backend 'cpu'"),
+    (dict(layers=(S.Layer(name="a"), S.Layer(name="b"))), "2 layers"),
+])
+def test_unbatchable_specs_are_refused_with_a_reason(change, match):
+    with pytest.raises(ValueError, match=match):
+        mp.run_specs_mjx([tiny_spec(**change)], impl="jax")
+
+
+def test_specs_group_by_everything_but_the_seed():
+    a = realization_specs(tiny_spec(), 3)
+    b = realization_specs(tiny_spec(grain_count=6), 2)
+    assert mp.group_specs([a[0], b[0], a[1], b[1], a[2]]) == [[0, 2, 4], [1, 3]]
+    with pytest.raises(ValueError, match="differ only by their seed"):
+        mp.plan_batch([a[0], b[0]], "jax")
