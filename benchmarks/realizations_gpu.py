@@ -315,7 +315,8 @@ def table(results):
     return "\n".join(lines)
 
 
-def mjx_check(folder: Path, out: Path, impl: str) -> dict:
+def mjx_check(folder: Path, out: Path, impl: str, solver: str | None = None, iterations: int | None = None,
+              max_time: float | None = None, tag: str = "") -> dict:
     """Pour a batch staged on the host by ``run_specs_mjx``'s planner (scene.mjb, staged.npz
     in ``folder``, written here by :func:`prepare_check`) until rest; the final qpos go to
     ``out/mjx_check.npz`` for :func:`compare_check` to turn into packs."""
@@ -323,27 +324,43 @@ def mjx_check(folder: Path, out: Path, impl: str) -> dict:
     import mujoco
     mb, mp_ = _backend(), _pour()
     m = mujoco.MjModel.from_binary_path(str(folder / "scene.mjb"))
+    if solver:
+        m.opt.solver = {"CG": mujoco.mjtSolver.mjSOL_CG, "Newton": mujoco.mjtSolver.mjSOL_NEWTON}[solver]
+    if iterations:
+        m.opt.iterations = iterations
     z = np.load(folder / "staged.npz")
     st = mb.StagedPour(z["qpos"], z["qvel"], mb.ReleaseSchedule(z["release_step"], float(z["vcap"])),
                        float(z["cell"]), tuple(int(v) for v in z["grid"]), float(z["top"]))
     t0 = time.perf_counter()
     batch = mb.MjxBatch(m, st.qpos.shape[0], impl=impl, chunk_steps=int(z["chunk"]))
-    res = mp_.pour_until_rest(batch, st, settle_speed=float(z["settle_speed"]), max_time=float(z["max_time"]),
-                              min_time=float(z["min_time"]))
+    snaps, snap_steps = [], []
+
+    def keep(steps, qpos):
+        snap_steps.append(steps)
+        snaps.append(qpos.astype(np.float32))
+
+    res = mp_.pour_until_rest(batch, st, settle_speed=float(z["settle_speed"]),
+                              max_time=max_time or float(z["max_time"]), min_time=float(z["min_time"]), on_segment=keep)
     wall = time.perf_counter() - t0
-    np.savez(out / "mjx_check.npz", qpos=res.qpos, steps=res.steps, at_rest=res.at_rest, max_speed=res.max_speed,
-             wall=wall, impl=impl)
-    rec = dict(impl=impl, B=int(st.qpos.shape[0]), nq=int(m.nq), steps=res.steps, sim_time=res.sim_time,
+    np.savez(out / f"mjx_check{tag}.npz", qpos=res.qpos, steps=res.steps, at_rest=res.at_rest, max_speed=res.max_speed,
+             wall=wall, impl=impl, snapshots=np.stack(snaps), snapshot_steps=np.array(snap_steps))
+    rec = dict(impl=impl, solver=solver, iterations=int(m.opt.iterations), B=int(st.qpos.shape[0]), nq=int(m.nq),
+               steps=res.steps, sim_time=res.sim_time,
                at_rest=res.at_rest, wall_s=wall, first_chunk_s=res.wall["compile"], **res.diagnostics)
-    (out / "mjx_check.json").write_text(json.dumps(rec, indent=1, default=float))
+    (out / f"mjx_check{tag}.json").write_text(json.dumps(rec, indent=1, default=float))
     return rec
 
 
 def check_spec(grains: int = 250):
-    """The small scene of the backend check: constant 1 cm spheres, loose pour, auto-sized box."""
+    """The small scene of the backend check: constant 1 cm spheres, loose pour, auto-sized box.
+
+    Contact settings are pinned (pyramidal cones, solimp 0.9 / 0.95 over 0.1 mm: preset
+    'balanced' as of the first GPU check) so that later preset changes cannot make the
+    backends' runs of one check differ."""
     from particula_mj import spec as S
+    solver = S.SolverSettings(max_layer_time=10.0, cone="pyramidal", solimp=(0.9, 0.95, 1e-4))
     return S.PackSpec(name="mjx_check", grain_count=grains, seed=8, layers=(S.Layer(rest_time=0.1),),
-                      container=S.Container(size=(1.0, 1.0, 0.5)), solver=S.SolverSettings(max_layer_time=10.0))
+                      container=S.Container(size=(1.0, 1.0, 0.5)), solver=solver)
 
 
 def prepare_check(folder: Path, realizations: int, grains: int) -> None:
@@ -415,6 +432,10 @@ def main(argv=None):
     ap.add_argument("--out", default=os.environ.get("OUT", "out"))
     ap.add_argument("--mjx-check", metavar="DIR", help="only pour the host-staged batch in DIR (scene.mjb, staged.npz)")
     ap.add_argument("--impl", default="warp", help="impl for --mjx-check")
+    ap.add_argument("--solver", help="--mjx-check: override the solver (CG, Newton)")
+    ap.add_argument("--iterations", type=int, help="--mjx-check: override the solver iterations")
+    ap.add_argument("--max-time", type=float, help="--mjx-check: override the time limit, s simulated")
+    ap.add_argument("--tag", default="", help="--mjx-check: output name suffix")
     ap.add_argument("--cpu-pool", type=int, default=0, metavar="W",
                     help="only time W CPU pours at once per N in a W-process pool")
     ap.add_argument("--prepare-check", metavar="DIR", help="host: stage the backend check's batch into DIR")
@@ -432,7 +453,8 @@ def main(argv=None):
         return
     if args.mjx_check or args.cpu_pool:
         if args.mjx_check:
-            print("mjx_check:", json.dumps(mjx_check(Path(args.mjx_check), out, args.impl), default=float), flush=True)
+            rec = mjx_check(Path(args.mjx_check), out, args.impl, args.solver, args.iterations, args.max_time, args.tag)
+            print("mjx_check:", json.dumps(rec, default=float), flush=True)
         if args.cpu_pool:
             steps = int(math.ceil(round(POUR_TIME / TIMESTEP) / CHUNK) * CHUNK)
             cpu_pool((100, 250, 500, 1000), args.cpu_pool, steps, out)

@@ -10,8 +10,9 @@ only by their seed (the realizations of one spec) become one MJX batch, one worl
    :func:`~.mjx_backend.stage_pour` from its own spec's seed (so a world's pack depends on its
    spec, not on the batch it ran in);
 3. device: :func:`pour_until_rest` steps the batch until every world is at rest (fastest
-   released grain below the settle speed at the ends of two chunks in a row) or the spec's
-   ``solver.max_layer_time`` has passed (an error, as on the CPU);
+   released grain below the settle speed at the ends of two chunks in a row; a world at
+   rest is frozen, like a sleeping island) or the spec's ``solver.max_layer_time`` has
+   passed (an error, as on the CPU);
 4. host: one CPU ``mj_forward`` per world with the final state gives the contacts (float64),
    and the pack is assembled and checked exactly as the CPU pour's (``assemble_pack`` /
    ``check_pack``) and summarised with ``batch.summarize``.
@@ -46,6 +47,8 @@ REST_CHUNKS = 2
 """Consecutive chunk ends with every world's fastest grain below the settle speed = at rest."""
 CHUNK_SECONDS = 0.05
 """Simulated seconds per jitted chunk (NaN / budget checks and the rest test in between)."""
+STAGING_SPACING = 1.05
+"""Staging lattice cell over the largest grain's bounding diameter (see :func:`plan_batch`)."""
 WALL_CLEARANCE = 0.02
 """Staging lattice clearance from the walls, in largest grain diameters."""
 
@@ -77,14 +80,18 @@ class PourResult:
 
 
 def pour_until_rest(batch: "mb.MjxBatch", staged: "mb.StagedPour", *, settle_speed: float, max_time: float,
-                    min_time: float = 0.0, segment_time: float = 0.25) -> PourResult:
+                    min_time: float = 0.0, segment_time: float = 0.1, on_segment=None) -> PourResult:
     """Step a staged batch until every world is at rest, or ``max_time`` simulated seconds.
 
     The first segment covers the release of the last layer and its fall through the column
-    (plus ``min_time``); then segments of ``segment_time`` s follow until the fastest released
-    grain of every world has been below ``settle_speed`` at the ends of :data:`REST_CHUNKS`
-    chunks in a row. A segment continues the previous one's state (held grains sit at their
-    staged poses, so the staged qpos carries on as the hold pose).
+    (plus ``min_time``); then segments of ``segment_time`` s follow. A world is at rest once
+    its fastest released grain has been below ``settle_speed`` at the ends of
+    :data:`REST_CHUNKS` chunks in a row; from the next segment on it is frozen (every grain
+    held at its pose, as the CPU pour's sleeping islands are), so a world's pack does not
+    depend on how long the other worlds of its batch take, and a float32 pile cannot creep
+    (MuJoCo Warp's piles compact slowly while stepped at rest, see docs/mjx.md). A segment
+    continues the previous one's state: held grains sit at their poses, so the state carries
+    on as the hold pose.
 
     Args:
         batch: the MJX batch (its ``chunk_steps`` sets the check interval).
@@ -92,10 +99,12 @@ def pour_until_rest(batch: "mb.MjxBatch", staged: "mb.StagedPour", *, settle_spe
         settle_speed: m/s.
         max_time: simulated seconds before giving up (the result then has ``at_rest`` False).
         min_time: simulated seconds to run at least after the last release.
-        segment_time: simulated seconds per further segment.
+        segment_time: simulated seconds per further segment (the freezing granularity).
+        on_segment: optional callable(steps, qpos (B, nq)) after each segment.
 
     Returns:
-        The final states.
+        The final states; ``diagnostics['rest_time']`` (B,) s at which each world came to
+        rest (NaN: never).
 
     Raises:
         BudgetOverflow, SimulationDiverged: from the batch.
@@ -109,30 +118,43 @@ def pour_until_rest(batch: "mb.MjxBatch", staged: "mb.StagedPour", *, settle_spe
     max_steps = int(math.ceil(max_time / dt))
     qpos, qvel = staged.qpos, staged.qvel
     release = staged.schedule.release_step.astype(np.int64)
-    done, calm, nseg = 0, 0, 0
+    frozen_step = np.iinfo(np.int32).max // 2
+    nw = batch.nworld
+    calm = np.zeros(nw, int)
+    frozen = np.zeros(nw, bool)
+    rest_time = np.full(nw, np.nan)
+    done, nseg = 0, 0
     peaks = {"peak_nacon": 0, "peak_nefc": 0}
     wall = {"compile": math.nan, "run": 0.0}
-    speed = np.full(batch.nworld, np.inf)
+    speed = np.full(nw, np.inf)
     while True:
         n = min(first if nseg == 0 else seg, max(max_steps - done, batch.chunk_steps))
-        sched = mb.ReleaseSchedule(np.maximum(release - done, 0).astype(np.int32), staged.schedule.max_fall_speed)
-        res = batch.run(qpos, qvel, sched, nsteps=n)
+        rel = np.maximum(release - done, 0)
+        rel[frozen] = frozen_step
+        qvel = np.where(frozen[:, None], 0.0, qvel)
+        res = batch.run(qpos, qvel, mb.ReleaseSchedule(rel.astype(np.int32), staged.schedule.max_fall_speed),
+                        nsteps=n)
         if nseg == 0:
             wall["compile"] = res.wall.get("first_chunk", math.nan)
         wall["run"] += res.wall["run"] + res.wall["init"]
         nseg += 1
-        done += res.steps
         qpos, qvel = res.qpos, res.qvel
+        for step, s in zip(res.diagnostics["step"], res.diagnostics["max_speed"]):
+            speed = np.where(frozen, 0.0, np.asarray(s, float))
+            calm = np.where(speed < settle_speed, calm + 1, 0)
+            newly = (calm >= REST_CHUNKS) & np.isnan(rest_time)
+            rest_time[newly] = (done + step) * dt
+        done += res.steps
+        frozen |= calm >= REST_CHUNKS
+        if on_segment is not None:
+            on_segment(done, qpos)
         if res.diagnostics["peak_nacon"]:
             peaks["peak_nacon"] = max(peaks["peak_nacon"], int(max(res.diagnostics["peak_nacon"])))
             peaks["peak_nefc"] = max(peaks["peak_nefc"], int(np.max(np.stack(res.diagnostics["peak_nefc"]))))
-        for s in res.diagnostics["max_speed"]:
-            speed = np.asarray(s, float)
-            calm = calm + 1 if bool(np.all(speed < settle_speed)) else 0
-        if calm >= REST_CHUNKS or done >= max_steps:
+        if frozen.all() or done >= max_steps:
             break
-    return PourResult(qpos, qvel, done, done * dt, calm >= REST_CHUNKS, speed, wall,
-                      dict(peaks, segments=nseg, chunk_steps=batch.chunk_steps))
+    return PourResult(qpos, qvel, done, done * dt, bool(frozen.all()), speed, wall,
+                      dict(peaks, segments=nseg, chunk_steps=batch.chunk_steps, rest_time=rest_time.tolist()))
 
 
 # --- host side: specs, scene, packs ----------------------------------------------------------
@@ -220,7 +242,7 @@ def _footprint(container, clearance: float) -> tuple[float, float]:
     return container.size[0] / 2 - clearance, container.size[1] / 2 - clearance
 
 
-def plan_batch(specs: Sequence, impl: str) -> BatchPlan:
+def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> BatchPlan:
     """Build the scene of a batch of specs that differ only by seed and stage every world.
 
     Raises:
@@ -256,8 +278,9 @@ def plan_batch(specs: Sequence, impl: str) -> BatchPlan:
     half = _footprint(pop.container, WALL_CLEARANCE * d_max)
     drop = opts.drop_height * float(pop.diameter.mean())
     lay = mb.grain_layout(mjx_model)
+    spacing = STAGING_SPACING if spacing is None else spacing
     worlds = [mb.stage_pour(mjx_model, int(s.seed), 1, half_extent=half, z_start=float(pop.container.size[2]),
-                            drop_height=drop, rate=opts.deposition_rate, layout=lay) for s in specs]
+                            drop_height=drop, rate=opts.deposition_rate, spacing=spacing, layout=lay) for s in specs]
     staged = mb.StagedPour(np.concatenate([w.qpos for w in worlds]), np.concatenate([w.qvel for w in worlds]),
                            mb.ReleaseSchedule(np.concatenate([w.schedule.release_step for w in worlds]),
                                               worlds[0].schedule.max_fall_speed),
