@@ -133,24 +133,34 @@ def colormap(values: np.ndarray, vmin: float | None = None, vmax: float | None =
     return _VIRIDIS[k] * (1 - f) + _VIRIDIS[k + 1] * f
 
 
-def grain_colors(pack, color_by: str = "size") -> tuple[np.ndarray, dict]:
+def grain_colors(pack, color_by="size") -> tuple[np.ndarray, dict]:
     """Per-grain colours of a pack, and what they mean.
 
     Args:
         pack: a :class:`~particula_mj.pack.Pack`.
         color_by: 'size' (equivalent diameter, viridis), 'group' or 'layer' (categorical,
-            :data:`PALETTE`).
+            :data:`PALETTE`); or an array: (n,) values per grain (e.g. coordination numbers,
+            mapped with viridis over their range) or (n, 3) RGB in [0, 1].
 
     Returns:
         ``(colors, legend)``: (n, 3) float RGB in [0, 1]; legend ``{'kind': 'continuous',
-        'label', 'vmin', 'vmax'}`` for size, ``{'kind': 'categorical', 'labels', 'colors'}``
-        otherwise.
+        'label', 'vmin', 'vmax'}`` for size and values, ``{'kind': 'categorical', 'labels',
+        'colors'}`` for group and layer, ``{'kind': 'rgb'}`` for given colours.
 
     Raises:
-        ValueError: ``color_by`` is not one of :data:`COLOR_BY`.
+        ValueError: ``color_by`` is not one of :data:`COLOR_BY` or an array of n values / n RGB rows.
     """
+    if not isinstance(color_by, str):
+        c = np.asarray(color_by, float)
+        if c.shape == (pack.n,):
+            return colormap(c), {"kind": "continuous", "label": "value", "vmin": float(np.nanmin(c)),
+                                 "vmax": float(np.nanmax(c))}
+        if c.shape == (pack.n, 3) and np.all((c >= 0) & (c <= 1)):
+            return c, {"kind": "rgb"}
+        raise ValueError(f"color_by: an array must have shape ({pack.n},) or ({pack.n}, 3) with RGB in [0, 1], "
+                         f"got {c.shape}")
     if color_by not in COLOR_BY:
-        raise ValueError(f"color_by = {color_by!r}: must be one of {', '.join(map(repr, COLOR_BY))}")
+        raise ValueError(f"color_by = {color_by!r}: must be one of {', '.join(map(repr, COLOR_BY))} or an array")
     if color_by == "size":
         d = np.asarray(pack.equivalent_diameter, float)
         return colormap(d), {"kind": "continuous", "label": "equivalent diameter (m)",
@@ -476,7 +486,7 @@ def _software(mesh: _Mesh, cam: _Camera, width: int, height: int, supersample: i
 
 def render_mesh(vertices, faces, vertex_colors=None, face_colors=None, width: int = 400, height: int = 400,
                 view="iso", path: str | Path | None = None, supersample: int = 2,
-                color=(0.78, 0.66, 0.48)) -> np.ndarray:
+                color=(0.78, 0.66, 0.48), crease_angle: float = 35.0) -> np.ndarray:
     """Draw one closed triangle mesh with the software rasterizer (e.g. a grain coloured by
     its per-vertex mean curvature).
 
@@ -490,6 +500,8 @@ def render_mesh(vertices, faces, vertex_colors=None, face_colors=None, width: in
         path: also write the image as PNG here.
         supersample: samples per pixel along each axis (anti-aliasing).
         color: RGB used when no colours are given.
+        crease_angle: degrees; corners whose smooth normal is farther than this from the
+            face normal are shaded flat (0: flat facets everywhere, 180: smooth everywhere).
 
     Returns:
         (height, width, 3) uint8 RGB image.
@@ -504,7 +516,7 @@ def render_mesh(vertices, faces, vertex_colors=None, face_colors=None, width: in
         cc = np.repeat(np.asarray(face_colors, float)[:, None, :], 3, axis=1)
     else:
         cc = np.tile(np.asarray(color, float), (len(f), 3, 1))
-    mesh = _Mesh(v, f, _corner_normals(v, f).astype(np.float32), cc.astype(np.float32),
+    mesh = _Mesh(v, f, _corner_normals(v, f, crease_angle).astype(np.float32), cc.astype(np.float32),
                  np.zeros(len(f), np.int64), np.ones(len(f), bool))
     _check_size(width, height)
     cam = _camera(as_view(view), v, width / height)
@@ -663,22 +675,24 @@ def choose_backend(backend: str = "auto") -> str:
     return backend
 
 
-def render_pack(pack, path: str | Path | None = None, color_by: str = "size", width: int = 800, height: int = 600,
+def render_pack(pack, path: str | Path | None = None, color_by="size", width: int = 800, height: int = 600,
                 view="iso", backend: str = "auto", floor: bool = True, include_inactive: bool = True,
-                supersample: int = 2) -> np.ndarray:
+                grains=None, supersample: int = 2) -> np.ndarray:
     """Draw a pack's grains, coloured by size, group or layer.
 
     Args:
         pack: a :class:`~particula_mj.pack.Pack` (or a path to a pack file).
         path: also write the image as PNG here.
-        color_by: 'size' (equivalent diameter, viridis), 'group' or 'layer' (see
-            :func:`grain_colors` for the legend).
+        color_by: 'size' (equivalent diameter, viridis), 'group' or 'layer', or per-grain
+            values / RGB colours (see :func:`grain_colors`, which also gives the legend).
         width, height: image size, pixels.
         view: a name in :data:`VIEWS` ('iso', 'front', 'side', 'top'), a :class:`View`, or
             a dict of View fields.
         backend: 'auto', 'mujoco' (OpenGL) or 'software' (see the module docstring).
         floor: draw the container floor.
         include_inactive: also draw grains of layers that disappeared.
+        grains: draw only these grains: indices, or an (n,) bool mask (e.g. a cut-away);
+            the camera is fitted to them.
         supersample: software backend: samples per pixel along each axis.
 
     Returns:
@@ -698,7 +712,20 @@ def render_pack(pack, path: str | Path | None = None, color_by: str = "size", wi
     colors, _ = grain_colors(pack, color_by)
     view = as_view(view)
     which = choose_backend(backend)
-    grains = np.arange(pack.n) if include_inactive else np.flatnonzero(np.asarray(pack.active, bool))
+    keep = np.ones(pack.n, bool) if include_inactive else np.asarray(pack.active, bool).copy()
+    if grains is not None:
+        sel = np.asarray(grains)
+        if sel.dtype == bool:
+            if sel.shape != (pack.n,):
+                raise ValueError(f"grains: a mask must have shape ({pack.n},), got {sel.shape}")
+            keep &= sel
+        else:
+            if sel.size and (not np.issubdtype(sel.dtype, np.integer) or sel.min() < 0 or sel.max() >= pack.n):
+                raise ValueError(f"grains: indices must be integers in [0, {pack.n})")
+            mask = np.zeros(pack.n, bool)
+            mask[sel.astype(int)] = True
+            keep &= mask
+    grains = np.flatnonzero(keep)
     if len(grains) == 0:
         raise ValueError("the pack has no grains to draw")
     cam = _camera(view, _scene_points(pack, grains, floor), width / height)

@@ -48,6 +48,35 @@ def test_size_colours_span_the_colour_map(pack):
     assert np.abs(small - large).sum() > 0.5
 
 
+def test_colour_by_values_or_rgb(pack):
+    colors, legend = grain_colors(pack, np.arange(pack.n, dtype=float))
+    assert legend == {"kind": "continuous", "label": "value", "vmin": 0.0, "vmax": pack.n - 1.0}
+    assert not np.allclose(colors[0], colors[-1])
+    rgb = np.tile([1.0, 0.0, 0.0], (pack.n, 1))
+    assert np.array_equal(grain_colors(pack, rgb)[0], rgb)
+    img = render_pack(pack, color_by=rgb, width=W, height=H, backend="software", floor=False)
+    f = img.astype(float)
+    assert ((f[..., 0] > f[..., 1] + 40) & (f[..., 0] > f[..., 2] + 40)).mean() > 0.15
+    with pytest.raises(ValueError, match="shape"):
+        grain_colors(pack, np.zeros(3))
+
+
+def test_subset_of_grains(pack):
+    low = pack.position[:, 2] < np.median(pack.position[:, 2])
+    full = render_pack(pack, width=W, height=H, backend="software", view=View(azimuth=45, elevation=-25,
+                       distance=0.12, lookat=(0, 0, 0.02)))
+    half = render_pack(pack, width=W, height=H, backend="software", grains=low, view=View(
+                       azimuth=45, elevation=-25, distance=0.12, lookat=(0, 0, 0.02)))
+    assert _grain_fraction(half) < _grain_fraction(full)
+    same = render_pack(pack, width=W, height=H, backend="software", grains=np.flatnonzero(low), view=View(
+                       azimuth=45, elevation=-25, distance=0.12, lookat=(0, 0, 0.02)))
+    assert np.array_equal(half, same)
+    with pytest.raises(ValueError, match="grains"):
+        render_pack(pack, grains=[pack.n], backend="software")
+    with pytest.raises(ValueError, match="no grains"):
+        render_pack(pack, grains=np.zeros(pack.n, bool), backend="software")
+
+
 def _hue_masks(img):
     f = img.astype(float) / 255
     blue = (f[..., 2] > f[..., 0] + 0.2) & (f[..., 2] > f[..., 1])      # PALETTE[0]
