@@ -387,6 +387,7 @@ REALIZATIONS = 5 if FULL else 2
 PROTOCOL = "dense"              # pour, then shake until the interior solid fraction stops rising
 FRICTION = 0.0 if FULL else 0.05  # the paper's grains are frictionless (see the note above)
 SOLVER_PRESET = "balanced"      # "accurate" if frictionless realizations fail to come to rest
+WALL_BAND = 4.0                 # interior region: this many mean diameters from walls, floor and top
 BACKEND, WORKERS = "cpu", None  # process pool on this machine; "dask" for a cluster"""),
     ("code", SETUP),
     ("code", """\
@@ -415,7 +416,7 @@ tables = {}
 for label, size in SIZES.items():
     spec = spec_for(size, label.replace("-", ""))
     tables[label] = sweep(spec, "layers.0.groups.0.shape.amplitude", AMPLITUDES, realizations=REALIZATIONS,
-                          backend=BACKEND, workers=WORKERS)
+                          backend=BACKEND, workers=WORKERS, wall_band=WALL_BAND)
     tables[label].save(OUTPUTS / f"porosity_vs_amplitude_{label}.h5")
     print(label)
     print(tables[label].format())"""),
