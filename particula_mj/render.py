@@ -345,6 +345,8 @@ def _rasterize(mesh: _Mesh, cam: _Camera, width: int, height: int) -> dict:
     with np.errstate(invalid="ignore"):
         keep &= (x1 >= np.maximum(x0, 0)) & (y1 >= np.maximum(y0, 0)) & (x0 < width) & (y0 < height)
     tri = np.flatnonzero(keep)
+    if len(tri) == 0:                          # nothing in front of the camera
+        return {"face": np.full((height, width), -1, np.int64), "sx": sx, "sy": sy, "zc": zc}
     x0, x1 = np.clip(x0[tri], 0, width - 1).astype(np.int64), np.clip(x1[tri], 0, width - 1).astype(np.int64)
     y0, y1 = np.clip(y0[tri], 0, height - 1).astype(np.int64), np.clip(y1[tri], 0, height - 1).astype(np.int64)
     X, Y = X[tri], Y[tri]

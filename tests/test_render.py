@@ -107,6 +107,9 @@ def test_view_changes_the_picture_and_is_validated(pack):
     assert np.abs(a.astype(int) - b).mean() > 5
     with pytest.raises(ValueError, match="view"):
         render_pack(pack, view="diagonal", backend="software")
+    empty = render_pack(pack, width=W, height=H, backend="software", floor=False,
+                        view=View(distance=1e-4, lookat=(1.0, 1.0, 1.0)))      # looking away from the pack
+    assert (empty == 255).all()
     with pytest.raises(ValueError, match="elevation"):
         View(elevation=95)
     with pytest.raises(ValueError, match="color_by"):
