@@ -1,13 +1,15 @@
 """Cost of the compaction protocols and the porosity each reaches (issue 4).
 
 Builds packs of N monodisperse 1 cm grains (spheres, and Perlin grains of amplitude 0.2),
-friction 0.5, in an auto-sized box of proportions 1:1:1.5, with each protocol ('loose':
+friction 0.5, in an auto-sized box of proportions 1:1:1.5 (--height-ratio), with each protocol ('loose':
 pour, rest; 'dense': pour, shake until plateau, rest; 'compacted': pour, shake, press with
 the lid at 1 kPa, rest) and the 'balanced' solver preset, and prints per protocol the wall
 time (total and per phase), the simulated time, the interior porosity (particula_mj.sim.
 monitor: 2 mean diameters away from walls, floor and top surface), the shaking time and why
-it stopped, the lid's force error and the deepest contact. With --repeats > 1 the row is the
-median run by wall time (seeds 0, 1, ...).
+it stopped, the lid's force error and the deepest contact. On a shared machine the process's
+CPU time ("cpu s": MuJoCo runs on one thread) is the steadier measure of cost. With --repeats > 1 the row is the
+median run by wall time (seeds 0, 1, ...). A layer gets at most 20 s simulated to come to
+rest; a run that does not is reported as failed.
 
     python benchmarks/protocols.py --sizes 500 --shapes sphere perlin --repeats 3 --json out.json
     python benchmarks/protocols.py --sizes 2000 --repeats 1
@@ -24,12 +26,14 @@ import numpy as np
 
 from particula_mj import spec as S
 from particula_mj.sim.monitor import pack_interior
-from particula_mj.sim.protocol import build_pack
+from particula_mj.sim.cpu import SimulationDiverged
+from particula_mj.sim.protocol import LayerNotSettled, build_pack
 
 D = 0.01
 
 
-def protocol_spec(n: int, shape: str, protocol: str, seed: int) -> S.PackSpec:
+def protocol_spec(n: int, shape: str, protocol: str, seed: int, height_ratio: float = 1.5,
+                  max_layer_time: float = 20.0) -> S.PackSpec:
     if shape == "sphere":
         grain = S.GrainShape(kind="sphere")
     else:
@@ -37,29 +41,35 @@ def protocol_spec(n: int, shape: str, protocol: str, seed: int) -> S.PackSpec:
     group = S.GrainGroup(shape=grain, size=S.SizeDistribution(kind="constant", diameter=D), friction=0.5)
     return S.PackSpec(grain_count=n, seed=seed, protocol=protocol,
                       layers=(S.Layer(groups=(group,), rest_time=0.2),),
-                      container=S.Container(kind="box", size=(1.0, 1.0, 1.5)),
-                      lid=S.Lid(enabled=protocol == "compacted", pressure=1000.0))
+                      container=S.Container(kind="box", size=(1.0, 1.0, height_ratio)),
+                      lid=S.Lid(enabled=protocol == "compacted", pressure=1000.0),
+                      solver=S.SolverSettings(max_layer_time=max_layer_time))
 
 
-def run(n: int, shape: str, protocol: str, seed: int) -> dict:
-    t = time.perf_counter()
-    pack = build_pack(protocol_spec(n, shape, protocol, seed))
-    wall = time.perf_counter() - t
+def run(n: int, shape: str, protocol: str, seed: int, height_ratio: float = 1.5) -> dict:
+    t, c = time.perf_counter(), time.process_time()
+    try:
+        pack = build_pack(protocol_spec(n, shape, protocol, seed, height_ratio))
+    except (LayerNotSettled, SimulationDiverged) as exc:
+        return {"n": n, "shape": shape, "protocol": protocol, "seed": seed, "failed": str(exc),
+                "wall_s": time.perf_counter() - t, "cpu_s": time.process_time() - c}
+    wall, cpu = time.perf_counter() - t, time.process_time() - c
     prov = pack.provenance
     w = prov["wall_time"]
     interior = pack_interior(pack)
-    row = {"n": n, "shape": shape, "protocol": protocol, "seed": seed, "wall_s": wall,
+    row = {"n": n, "shape": shape, "protocol": protocol, "seed": seed, "wall_s": wall, "cpu_s": cpu,
            "pour_s": sum(v for k, v in w.items() if k.startswith("layer")), "shake_s": w.get("shake", 0.0),
            "press_s": w.get("press", 0.0), "mj_step_s": w["mj_step"], "sim_s": prov["simulated_time"],
            "steps": prov["steps"], "porosity": interior.porosity, "interior_grains": interior.grains,
            "max_pen_over_d": prov["max_penetration"] / D, "unsupported": prov["unsupported_grains"],
-           "shaken_s": None, "stop": None, "porosity_before_shaking": None, "lid_force_error": None,
+           "timestep": prov["solver"]["timestep"], "cone": prov["solver"]["cone"],
+           "solimp": list(prov["solver"]["solimp"]), "shaken_s": None, "stop": None, "porosity_before_shaking": None, "lid_force_error": None,
            "lid_max_pen_over_d": None}
     for layer in prov["layers"]:
         if "protocol_shake" in layer:
             s = layer["protocol_shake"]
             row.update(shaken_s=s["time"], stop=s["reason"], porosity_before_shaking=1 - s["solid_fraction_before"],
-                       escaped=s["escaped"])
+                       escaped=s["escaped"], shake_max_pen_over_d=s.get("max_penetration", float("nan")) / D)
         if "press" in layer:
             row.update(lid_force_error=pack.lid.force / pack.lid.target_force - 1,
                        lid_max_pen_over_d=layer["press"]["max_penetration"] / D)
@@ -76,10 +86,11 @@ def main() -> None:
     ap.add_argument("--shapes", nargs="+", default=["sphere", "perlin"])
     ap.add_argument("--protocols", nargs="+", default=["loose", "dense", "compacted"])
     ap.add_argument("--repeats", type=int, default=1)
+    ap.add_argument("--height-ratio", type=float, default=1.5, help="container height / width (auto-sized)")
     ap.add_argument("--json", help="append every run to this file (one JSON object a line)")
     args = ap.parse_args()
     print(f"# {platform.processor() or platform.machine()}, {platform.python_version()}")
-    head = (f"{'shape':7} {'N':>5} {'protocol':10} {'wall s':>8} {'pour s':>7} {'shake s':>7} {'press s':>7} "
+    head = (f"{'shape':7} {'N':>5} {'protocol':10} {'wall s':>8} {'cpu s':>8} {'pour s':>7} {'shake s':>7} {'press s':>7} "
             f"{'sim s':>6} {'shaken':>6} {'stop':>8} {'por.0':>6} {'porosity':>8} {'lid err':>8} {'pen/d':>6}")
     print(head, flush=True)
     for shape in args.shapes:
@@ -87,14 +98,19 @@ def main() -> None:
             for protocol in args.protocols:
                 rows = []
                 for r in range(args.repeats):
-                    row = run(n, shape, protocol, seed=r)
-                    rows.append(row)
+                    row = run(n, shape, protocol, seed=r, height_ratio=args.height_ratio)
                     if args.json:
                         with open(args.json, "a") as f:
                             f.write(json.dumps(row) + "\n")
+                    if "failed" in row:
+                        print(f"{shape:7} {n:5d} {protocol:10} {row['wall_s']:8.1f}  FAILED: {row['failed']}", flush=True)
+                    else:
+                        rows.append(row)
+                if not rows:
+                    continue
                 med = rows[int(np.argsort([x["wall_s"] for x in rows])[len(rows) // 2])]
                 por = [x["porosity"] for x in rows]
-                print(f"{shape:7} {n:5d} {protocol:10} {med['wall_s']:8.1f} {med['pour_s']:7.1f} {med['shake_s']:7.1f} "
+                print(f"{shape:7} {n:5d} {protocol:10} {med['wall_s']:8.1f} {med['cpu_s']:8.1f} {med['pour_s']:7.1f} {med['shake_s']:7.1f} "
                       f"{med['press_s']:7.1f} {med['sim_s']:6.2f} {fmt(med['shaken_s'], '6.2f')} {med['stop'] or '-':>8} "
                       f"{fmt(med['porosity_before_shaking'], '6.3f')} {np.median(por):8.4f} "
                       f"{fmt(med['lid_force_error'], '+8.4f')} {med['max_pen_over_d']:6.3f}"

@@ -111,11 +111,12 @@ def test_frictional_loose_pour_is_in_the_poured_range(loose):
 def test_frictionless_dense_is_near_random_close_packing(frictionless_dense):
     """REFERENCE.md: random close packing, porosity 0.355-0.366 (hard spheres). Two known
     biases push ours lower, and the window is widened by them: MuJoCo's soft contacts let
-    spheres overlap (mean overlap asserted below 0.6 % of d; measured 0.42 %, which
-    compresses the pack by ~3 x overlap / d, 0.008-0.012 in porosity), and frictionless
-    spheres settling on a flat floor order mildly into layers (global bond order Q6 = 0.11
-    against 0.05 for the frictional pour; up to ~0.02 in porosity); plus ~0.005 of small-N
-    scatter. Hence [0.32, 0.38]; measured 0.336 (band 2) to 0.343 (band 3)."""
+    spheres overlap (mean overlap asserted below 0.6 % of d, which compresses the pack by
+    ~3 x overlap / d, up to ~0.012 in porosity), and frictionless spheres settling on a flat
+    floor order mildly into layers (global bond order Q6 = 0.11 against 0.05 for the
+    frictional pour; up to ~0.02 in porosity); plus ~0.005 of small-N scatter. Hence
+    [0.32, 0.38]. Measured 0.350 (mean overlap 0.24 % of d) with the 'balanced' preset of
+    solimp (0.95, 0.99); 0.336 (overlap 0.42 %) with the earlier (0.9, 0.95)."""
     p = frictionless_dense
     c = p.contacts.between_grains()
     assert -c.distance.mean() < 0.006 * p.scale.min()
@@ -131,6 +132,9 @@ def test_no_grain_leaves_the_container_while_shaking(dense, frictionless_dense):
         diag = shake_diag(p)
         assert diag["escaped"] == 0
         assert diag["max_tracking_error"] < 0.5  # the walls follow the targets
+        # the solver sees the walls move: transient contacts while shaking stay shallow
+        # (measured 3.1 % of d at most; a teleported container gave 2.4 d, DESIGN.md)
+        assert diag["max_penetration"] < 0.05 * p.scale.min()
         r = p.bounding_radius()
         assert inside_container(p.container, p.position, r).all()
         assert p.provenance["unsupported_grains"] <= 0.02 * p.n  # rattlers, not escapees

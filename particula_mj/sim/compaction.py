@@ -411,8 +411,9 @@ def shake_until_plateau(sim: Simulation, shaker: Shaker, shaking: Shaking, progr
     Returns:
         diagnostics: shaking time (s), stop reason ('plateau' or 'duration'), interior solid
         fraction before and after (at rest), the sampled history, the last measured rise,
-        the most grains outside the container at any check, the worst servo tracking error
-        (fraction of the amplitude) and the settle diagnostics.
+        the most grains outside the container at any check, the deepest contact at the end
+        of any shaking step (m), the worst servo tracking error (fraction of the amplitude)
+        and the settle diagnostics.
     """
     from .protocol import run_until_rest
 
@@ -424,10 +425,14 @@ def shake_until_plateau(sim: Simulation, shaker: Shaker, shaking: Shaking, progr
     times, values = [0.0], [before]
     reason, rise, worst_escape = "duration", None, 0
     shaker.max_tracking = 0.0
+    deepest = 0.0
     while sim.data.time - t0 < shaking.duration - 0.5 * opts.timestep:
         shaker.start_step(sim, period)
         sim.step(steps)
         worst_escape = max(worst_escape, escaped(sim, shaker))
+        n = sim.data.ncon
+        if n:
+            deepest = max(deepest, float(-sim.data.contact.dist[:n].min()))
         times.append(sim.data.time - t0)
         values.append(interior(sim, shaker).solid_fraction)
         if progress is not None:
@@ -448,6 +453,7 @@ def shake_until_plateau(sim: Simulation, shaker: Shaker, shaking: Shaking, progr
         "time": shaken, "reason": reason, "solid_fraction_before": before,
         "solid_fraction_after": after.solid_fraction, "last_rise": rise,
         "history": {"time": times, "solid_fraction": values}, "escaped": worst_escape,
+        "max_penetration": deepest,
         "max_tracking_error": shaker.max_tracking, "settle": settle,
     }
 
