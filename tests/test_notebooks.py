@@ -15,7 +15,7 @@ nbformat = pytest.importorskip("nbformat")
 nbclient = pytest.importorskip("nbclient")
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
-CELL_TIMEOUT = 420  # s; the whole of a CI-size notebook takes well under that on 2 cores
+CELL_TIMEOUT = 1200  # s; a CI-size notebook takes a few minutes on 2 idle cores, 420 s timed out under load
 
 
 def _maker():
