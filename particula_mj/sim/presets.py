@@ -3,7 +3,10 @@
 A preset fixes the *relative* choices (timestep as a fraction of the free-fall time over the
 smallest grain, contact stiffness as a multiple of the timestep, iterations, sleeping); the
 absolute values follow from the grains, so the same preset is equally safe for sand and for
-gravel. Figures behind the presets are in benchmarks/RESULTS.md (accuracy_cost).
+gravel. What each preset costs and buys, and why its values, is in docs/presets.md (measured by
+benchmarks/accuracy_cost.py; results in benchmarks/RESULTS.md). Every preset uses elliptic
+friction cones: MuJoCo regularises each pyramidal cone edge with 2 mu^2 times the normal's R,
+which makes low-friction contacts far harder than asked and CG unable to converge in a pile.
 """
 
 from __future__ import annotations
@@ -26,6 +29,8 @@ class Preset:
         sleep: island sleeping on.
         sleep_fraction: sleep tolerance as a fraction of sqrt(g d_min).
         settle_fraction: settle speed as a fraction of sqrt(g d_min).
+        impedance: solimp (dmin, dmax): constraint impedance at zero and at ``solimp_width``
+            penetration (closer to 1: harder contacts, less penetration, harder to solve).
     """
 
     dt_fraction: float
@@ -38,12 +43,13 @@ class Preset:
     sleep: bool
     sleep_fraction: float
     settle_fraction: float
+    impedance: tuple[float, float] = (0.9, 0.95)
 
 
 PRESETS: dict[str, Preset] = {
-    "fast": Preset(0.125, "CG", 30, 1e-6, "pyramidal", 2.0, 0.02, True, 0.05, 0.03),
-    "balanced": Preset(0.0625, "CG", 50, 1e-8, "pyramidal", 2.5, 0.01, True, 0.03, 0.02),
-    "accurate": Preset(0.03, "CG", 100, 1e-10, "pyramidal", 4.0, 0.005, True, 0.015, 0.01),
+    "fast": Preset(0.125, "CG", 30, 1e-6, "elliptic", 2.0, 0.02, True, 0.05, 0.03, (0.9, 0.95)),
+    "balanced": Preset(0.03125, "CG", 50, 1e-8, "elliptic", 2.5, 0.01, True, 0.03, 0.02, (0.95, 0.99)),
+    "accurate": Preset(0.02, "CG", 100, 1e-10, "elliptic", 3.0, 0.005, True, 0.015, 0.01, (0.95, 0.99)),
 }
 
 
@@ -87,13 +93,41 @@ class SolverOptions:
         return asdict(self)
 
 
-def resolve_solver(settings: SolverSettings, d_min: float, gravity: float = 9.81) -> SolverOptions:
+LOAD_DEPTH = 20.0
+"""Pile depth, in smallest diameters, whose weight the presets' relative timesteps are tuned
+for. A resting contact's penetration grows as its load x (contact time constant)^2, so a lid
+pressing with more than that weight shortens the timestep (see :func:`load_factor`)."""
+
+
+def load_factor(pressure: float, density: float, d_min: float, gravity: float = 9.81) -> float:
+    """Load on the grains relative to the weight of LOAD_DEPTH layers of the smallest grains:
+    ``1 + pressure / (density g d_min LOAD_DEPTH)`` (1 without a lid).
+
+    Args:
+        pressure: lid pressure (or, in height mode, its force cap over its area), Pa.
+        density: lightest grain density, kg/m^3.
+        d_min: smallest grain diameter, m.
+        gravity: m/s^2.
+    """
+    return 1.0 + max(pressure, 0.0) / (density * gravity * d_min * LOAD_DEPTH)
+
+
+def resolve_solver(settings: SolverSettings, d_min: float, gravity: float = 9.81, pressure: float = 0.0,
+                   density: float = 2650.0) -> SolverOptions:
     """Fill every None in ``settings`` from its preset and the smallest grain.
+
+    The timestep is ``dt_fraction x sqrt(d_min / g) / sqrt(load_factor)``: under a lid whose
+    pressure outweighs LOAD_DEPTH grain layers, the contact time constant (a number of
+    timesteps) shrinks with the square root of the load, which keeps the penetration under the
+    lid at the level the preset gives under gravity (1e5 Pa on 1 cm quartz grains: 20 x the
+    load, 4.5 x smaller timestep; 17 % of d_min penetration without this, 0.7 % with it).
 
     Args:
         settings: the spec's solver settings.
         d_min: smallest grain diameter in the pack, m.
         gravity: m/s^2.
+        pressure: largest lid pressure the pack will feel, Pa (0: no lid).
+        density: lightest grain density, kg/m^3 (with ``pressure``).
 
     Returns:
         SolverOptions with the contact time constant kept >= 2 x timestep.
@@ -101,10 +135,11 @@ def resolve_solver(settings: SolverSettings, d_min: float, gravity: float = 9.81
     p = PRESETS[settings.preset]
     t_free = math.sqrt(d_min / gravity)
     v_scale = math.sqrt(gravity * d_min)
-    dt = settings.timestep if settings.timestep is not None else p.dt_fraction * t_free
+    load = load_factor(pressure, density, d_min, gravity)
+    dt = settings.timestep if settings.timestep is not None else p.dt_fraction * t_free / math.sqrt(load)
     solref = settings.solref_timeconst if settings.solref_timeconst is not None else p.solref_steps * dt
     solref = max(solref, 2.0 * dt)
-    solimp = settings.solimp if settings.solimp is not None else (0.9, 0.95, p.solimp_width * d_min)
+    solimp = settings.solimp if settings.solimp is not None else (*p.impedance, p.solimp_width * d_min)
     return SolverOptions(
         timestep=dt,
         solver=settings.solver or p.solver,

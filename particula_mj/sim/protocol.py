@@ -222,9 +222,11 @@ def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
     t = time.perf_counter()
     pop = plan_population(spec)
     wall["grains"] = time.perf_counter() - t
-    opts = resolve_solver(spec.solver, float(pop.diameter.min()), spec.gravity)
     needs_shaker = spec.protocol in ("dense", "compacted") or any(l.shake != "none" for l in spec.layers)
     needs_lid = spec.lid.enabled or spec.protocol == "compacted"
+    # a lid's pressure (its force cap in height mode) shortens the timestep: see resolve_solver
+    opts = resolve_solver(spec.solver, float(pop.diameter.min()), spec.gravity,
+                          pressure=spec.lid.pressure if needs_lid else 0.0, density=float(pop.density.min()))
     t = time.perf_counter()
     layout = builder.scene_layout(pop, opts.drop_height, needs_lid)
     mjs = builder.new_scene(pop, opts, spec.gravity, spec.shaking if needs_shaker else None,
