@@ -10,8 +10,8 @@ preset unless the case is about a preset. For every case the same checks run
   container's top (and below the lid, when there is one);
 * the deepest interpenetration (MuJoCo contacts of the final state, every grain awake) below
   ``pen`` times the smallest grain's diameter, a fraction stated per case (3 % where
-  nothing else is said: the "few percent" of issue 3, and 3-5x what the balanced preset
-  gives on an ordinary pour, so a regression shows before the case breaks);
+  nothing else is said: the "few percent" of issue 3, and 5-10x the 0.3-0.6 % the balanced
+  preset gives on an ordinary pour, so a regression shows before the case breaks);
 * at rest: the fastest grain of the last phase (pour, shake or press) slower than the
   resolved settle speed, i.e. the kinetic energy has decayed (the run raises if it never
   does);
@@ -143,8 +143,9 @@ def test_grains_dropped_from_a_great_height():
 
 
 def test_the_largest_timestep_a_preset_allows():
-    """Preset 'fast' (the largest relative timestep) on spheres and Perlin grains mixed; its
-    documented penetration is up to ~5 % of d (docs/presets.md), hence the 7 % bound."""
+    """Preset 'fast' (the largest relative timestep) on spheres and Perlin grains mixed: its
+    documented worst overlap is ~7 % of d_min (docs/presets.md, polydisperse packs), hence
+    the 7 % bound (this pack: ~2 %)."""
     shapes = (group(name="spheres"), group(S.GrainShape(kind="perlin", amplitude=0.5, unique_shapes=8), name="perlin"))
     p = build_pack(one_layer(*shapes, n=80, solver=S.SolverSettings(preset="fast")))
     check_stable(p, pen=0.07)
