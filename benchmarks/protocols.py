@@ -7,8 +7,8 @@ the lid at 1 kPa, rest) and the 'balanced' solver preset, and prints per protoco
 time (total and per phase), the simulated time, the interior porosity (particula_mj.sim.
 monitor: 2 mean diameters away from walls, floor and top surface), the shaking time and why
 it stopped, the lid's force error and the deepest contact. On a shared machine the process's
-CPU time ("cpu s": MuJoCo runs on one thread) is the steadier measure of cost. With --repeats > 1 the row is the
-median run by wall time (seeds 0, 1, ...). A layer gets at most 20 s simulated to come to
+CPU time ("cpu s": MuJoCo runs on one thread) is the steadier measure of cost. With several seeds (--repeats, --seeds) the row is the
+median run by CPU time. A layer gets at most 20 s simulated to come to
 rest; a run that does not is reported as failed.
 
     python benchmarks/protocols.py --sizes 500 --shapes sphere perlin --repeats 3 --json out.json
@@ -80,42 +80,67 @@ def fmt(v, spec):
     return format(v, spec) if v is not None else "-"
 
 
+HEADER = (f"{'shape':7} {'N':>5} {'protocol':10} {'wall s':>8} {'cpu s':>8} {'pour s':>7} {'shake s':>7} {'press s':>7} "
+          f"{'sim s':>6} {'shaken':>6} {'stop':>8} {'por.0':>6} {'porosity':>8} {'lid err':>8} {'pen/d':>6}")
+
+
+def table_line(rows: list[dict]) -> str:
+    """One table line for the runs of one (shape, N, protocol): the median run by CPU time,
+    the median porosity, and the porosity range when there are several seeds."""
+    shape, n, protocol = rows[0]["shape"], rows[0]["n"], rows[0]["protocol"]
+    failed = [r for r in rows if "failed" in r]
+    ok = [r for r in rows if "failed" not in r]
+    fail_note = "".join(f"  (seed {r['seed']} FAILED: {r['failed']})" for r in failed)
+    if not ok:
+        return f"{shape:7} {n:5d} {protocol:10} {'-':>8} {'-':>8}" + fail_note
+    med = ok[int(np.argsort([x["cpu_s"] for x in ok])[len(ok) // 2])]
+    por = [x["porosity"] for x in ok]
+    return (f"{shape:7} {n:5d} {protocol:10} {med['wall_s']:8.1f} {med['cpu_s']:8.1f} {med['pour_s']:7.1f} {med['shake_s']:7.1f} "
+            f"{med['press_s']:7.1f} {med['sim_s']:6.2f} {fmt(med['shaken_s'], '6.2f')} {med['stop'] or '-':>8} "
+            f"{fmt(med['porosity_before_shaking'], '6.3f')} {np.median(por):8.4f} "
+            f"{fmt(med['lid_force_error'], '+8.4f')} {med['max_pen_over_d']:6.3f}"
+            + (f"  (porosity over {len(por)} seeds: {min(por):.4f}-{max(por):.4f})" if len(por) > 1 else "") + fail_note)
+
+
+def report(path: str) -> None:
+    """Print the table from a JSON-lines file of runs (e.g. runs made in parallel)."""
+    rows = [json.loads(line) for line in open(path) if line.strip()]
+    groups: dict[tuple, list[dict]] = {}
+    order = {"loose": 0, "dense": 1, "compacted": 2}
+    for r in rows:
+        groups.setdefault((r["shape"], r["n"], order.get(r["protocol"], 9), r["protocol"]), []).append(r)
+    print(HEADER)
+    for key in sorted(groups):
+        print(table_line(groups[key]))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=int, nargs="+", default=[500, 2000])
     ap.add_argument("--shapes", nargs="+", default=["sphere", "perlin"])
     ap.add_argument("--protocols", nargs="+", default=["loose", "dense", "compacted"])
-    ap.add_argument("--repeats", type=int, default=1)
+    ap.add_argument("--repeats", type=int, default=1, help="seeds 0 .. repeats-1")
+    ap.add_argument("--seeds", type=int, nargs="+", help="these seeds instead of --repeats")
     ap.add_argument("--height-ratio", type=float, default=1.5, help="container height / width (auto-sized)")
     ap.add_argument("--json", help="append every run to this file (one JSON object a line)")
+    ap.add_argument("--report", metavar="JSONL", help="only print the table of the runs in this file")
     args = ap.parse_args()
+    if args.report:
+        return report(args.report)
+    seeds = args.seeds if args.seeds is not None else list(range(args.repeats))
     print(f"# {platform.processor() or platform.machine()}, {platform.python_version()}")
-    head = (f"{'shape':7} {'N':>5} {'protocol':10} {'wall s':>8} {'cpu s':>8} {'pour s':>7} {'shake s':>7} {'press s':>7} "
-            f"{'sim s':>6} {'shaken':>6} {'stop':>8} {'por.0':>6} {'porosity':>8} {'lid err':>8} {'pen/d':>6}")
-    print(head, flush=True)
+    print(HEADER, flush=True)
     for shape in args.shapes:
         for n in args.sizes:
             for protocol in args.protocols:
                 rows = []
-                for r in range(args.repeats):
-                    row = run(n, shape, protocol, seed=r, height_ratio=args.height_ratio)
+                for seed in seeds:
+                    row = run(n, shape, protocol, seed=seed, height_ratio=args.height_ratio)
                     if args.json:
                         with open(args.json, "a") as f:
                             f.write(json.dumps(row) + "\n")
-                    if "failed" in row:
-                        print(f"{shape:7} {n:5d} {protocol:10} {row['wall_s']:8.1f}  FAILED: {row['failed']}", flush=True)
-                    else:
-                        rows.append(row)
-                if not rows:
-                    continue
-                med = rows[int(np.argsort([x["wall_s"] for x in rows])[len(rows) // 2])]
-                por = [x["porosity"] for x in rows]
-                print(f"{shape:7} {n:5d} {protocol:10} {med['wall_s']:8.1f} {med['cpu_s']:8.1f} {med['pour_s']:7.1f} {med['shake_s']:7.1f} "
-                      f"{med['press_s']:7.1f} {med['sim_s']:6.2f} {fmt(med['shaken_s'], '6.2f')} {med['stop'] or '-':>8} "
-                      f"{fmt(med['porosity_before_shaking'], '6.3f')} {np.median(por):8.4f} "
-                      f"{fmt(med['lid_force_error'], '+8.4f')} {med['max_pen_over_d']:6.3f}"
-                      + (f"  (porosity over {len(por)} seeds: {min(por):.4f}-{max(por):.4f})" if len(por) > 1 else ""),
-                      flush=True)
+                    rows.append(row)
+                print(table_line(rows), flush=True)
 
 
 if __name__ == "__main__":

@@ -30,6 +30,7 @@ import platform
 import sys
 import time
 import traceback
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -85,8 +86,23 @@ PLAN = [  # (impl, N, B), most informative first
 QUICK_PLAN = [("warp", 8, 1), ("jax", 8, 1), ("warp", 8, 4), ("jax", 8, 4), ("jax", 27, 2), ("jax", 2000, 1)]
 
 
-def scene(n: int):
-    """N spheres of radius RADIUS in a square box sized for a ~1.3 x pile-height wall.
+PERLIN_SHAPES = 16     # distinct Perlin grains in a 'perlin' scene (grain i: shape i % 16)
+
+
+@lru_cache(maxsize=None)
+def perlin_meshes(count: int = PERLIN_SHAPES) -> tuple:
+    """Collision hulls (<= 32 vertices) of ``count`` Perlin grains, amplitude 0.2, the sphere's
+    volume (equivalent diameter 2 RADIUS); needs the package (scipy, trimesh)."""
+    sys.path.insert(0, str(ROOT))
+    from particula_mj.grains.shapes import make_grain
+    from particula_mj.spec import GrainShape
+    shape = GrainShape(kind="perlin", amplitude=0.2, max_hull_vertices=32)
+    return tuple(make_grain(shape, 2 * RADIUS, seed=k).parts[0].vertices for k in range(count))
+
+
+def scene(n: int, grains: str = "sphere"):
+    """N spheres of radius RADIUS (or Perlin grains of that volume: ``grains='perlin'``) in a
+    square box sized for a ~1.3 x pile-height wall.
 
     Returns (model, half_extent, wall height)."""
     mb = _backend()
@@ -95,7 +111,8 @@ def scene(n: int):
     side = max(6 * RADIUS, 0.2 * (n / 1000) ** (1 / 3))
     height = 1.3 * bulk / side**2 + 4 * RADIUS
     m = mb.toy_sphere_box([RADIUS] * n, (side / 2, side / 2), height=height, timestep=TIMESTEP,
-                          iterations=ITERATIONS, ls_iterations=LS_ITERATIONS, solref=0.02)
+                          iterations=ITERATIONS, ls_iterations=LS_ITERATIONS, solref=0.02,
+                          meshes=perlin_meshes() if grains == "perlin" else None)
     return m, (side / 2, side / 2), height
 
 
@@ -115,11 +132,11 @@ def inside_fraction(qpos, m, half, height):
     return float(ok.mean()), float(pos[..., 2].mean())
 
 
-def run_config(impl, n, nworld, cap_s, pour_steps):
+def run_config(impl, n, nworld, cap_s, pour_steps, grains="sphere"):
     import jax
     mb = _backend()
-    rec = dict(impl=impl, N=n, B=nworld, pour_steps=pour_steps, timestep=TIMESTEP)
-    m, half, height = scene(n)
+    rec = dict(impl=impl, N=n, B=nworld, grains=grains, pour_steps=pour_steps, timestep=TIMESTEP)
+    m, half, height = scene(n, grains)
     if impl == "jax":
         fp = mb.estimate_jax_footprint(m)
         rec["jax_footprint"] = dict(pairs=fp.pairs, ncon=fp.ncon, nefc=fp.nefc, nv=fp.nv,
@@ -195,11 +212,11 @@ class _Cap(Exception):
         self.step = step
 
 
-def cpu_pour(n, pour_steps):
+def cpu_pour(n, pour_steps, grains="sphere"):
     """One pour on one CPU core with MuJoCo (float64), same scene, staging and rules."""
     import mujoco
     mb = _backend()
-    m, half, height = scene(n)
+    m, half, height = scene(n, grains)
     st = staged(m, half, height, 1)
     lay = mb.grain_layout(m)
     d = mujoco.MjData(m)
@@ -220,7 +237,7 @@ def cpu_pour(n, pour_steps):
         d.qvel[vz] = np.maximum(d.qvel[vz], -vcap)
     wall = time.perf_counter() - t0
     inside, mean_z = inside_fraction(d.qpos[None], m, half, height)
-    return dict(impl="cpu", N=n, B=1, steps=pour_steps, pour_wall_s=wall, steps_per_s=pour_steps / wall,
+    return dict(impl="cpu", N=n, B=1, grains=grains, steps=pour_steps, pour_wall_s=wall, steps_per_s=pour_steps / wall,
                 realizations_per_hour_per_core=3600.0 / wall, inside_fraction=inside, mean_z=mean_z,
                 ncon_final=int(d.ncon))
 
@@ -400,26 +417,25 @@ def compare_check(result: Path, realizations: int, grains: int, wall_band: float
 
 
 def _cpu_pour_wall(args):
-    n, pour_steps = args
-    return cpu_pour(n, pour_steps)["pour_wall_s"]
+    return cpu_pour(*args)["pour_wall_s"]
 
 
-def cpu_pool(ns, workers: int, pour_steps: int, out: Path | None = None) -> list[dict]:
+def cpu_pool(ns, workers: int, pour_steps: int, out: Path | None = None, grains: str = "sphere") -> list[dict]:
     """``workers`` CPU pours of each N at once in a process pool (one per core): measured
     realizations per hour of the whole host."""
     recs = []
     with mp.get_context("spawn").Pool(workers) as pool:
-        pool.map(_cpu_pour_wall, [(8, 50)] * workers)  # warm the workers (imports)
+        pool.map(_cpu_pour_wall, [(8, 50, grains)] * workers)  # warm the workers (imports)
         for n in ns:
             t0 = time.perf_counter()
-            walls = pool.map(_cpu_pour_wall, [(n, pour_steps)] * workers)
+            walls = pool.map(_cpu_pour_wall, [(n, pour_steps, grains)] * workers)
             wall = time.perf_counter() - t0
-            rec = dict(impl="cpu-pool", N=n, workers=workers, pours=workers, wall_s=wall,
+            rec = dict(impl="cpu-pool", N=n, grains=grains, workers=workers, pours=workers, wall_s=wall,
                        mean_pour_s=float(np.mean(walls)), realizations_per_hour=workers * 3600.0 / wall)
             print(json.dumps(rec), flush=True)
             recs.append(rec)
             if out is not None:
-                (out / "cpu_pool.json").write_text(json.dumps(recs, indent=1))
+                (out / f"cpu_pool{'' if grains == 'sphere' else '_' + grains}.json").write_text(json.dumps(recs, indent=1))
     return recs
 
 
@@ -442,6 +458,9 @@ def main(argv=None):
     ap.add_argument("--compare-check", metavar="NPZ", help="host: compare the device's mjx_check.npz with backend cpu")
     ap.add_argument("--check-realizations", type=int, default=16)
     ap.add_argument("--check-grains", type=int, default=250)
+    ap.add_argument("--grains", choices=("sphere", "perlin"), default="sphere",
+                    help="grain shape of the timing plan and --cpu-pool (perlin: amplitude 0.2 hulls, 32 vertices)")
+    ap.add_argument("--plan", help="timing plan as impl:N:B,... (default: the built-in plan)")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -457,10 +476,13 @@ def main(argv=None):
             print("mjx_check:", json.dumps(rec, default=float), flush=True)
         if args.cpu_pool:
             steps = int(math.ceil(round(POUR_TIME / TIMESTEP) / CHUNK) * CHUNK)
-            cpu_pool((100, 250, 500, 1000), args.cpu_pool, steps, out)
+            cpu_pool((100, 250, 500, 1000), args.cpu_pool, steps, out, args.grains)
         return
     t_begin = time.perf_counter()
     plan = QUICK_PLAN if args.quick else PLAN
+    if args.plan:
+        plan = [(i, int(n), int(b)) for i, n, b in (item.split(":") for item in args.plan.split(","))]
+    tag = "" if args.grains == "sphere" else "_" + args.grains
     pour_steps = 100 if args.quick else int(round(POUR_TIME / TIMESTEP))
     pour_steps = int(math.ceil(pour_steps / CHUNK) * CHUNK)
     cpu_ns = (8, 27) if args.quick else (100, 250, 500, 1000)
@@ -468,7 +490,7 @@ def main(argv=None):
     cpu_jobs = []
     if not args.no_cpu:
         pool = mp.get_context("spawn").Pool(len(cpu_ns))
-        cpu_jobs = [pool.apply_async(cpu_pour, (n, pour_steps)) for n in cpu_ns]
+        cpu_jobs = [pool.apply_async(cpu_pour, (n, pour_steps, args.grains)) for n in cpu_ns]
     info = device_info()
     print("device:", json.dumps(info), flush=True)
     try:
@@ -481,12 +503,12 @@ def main(argv=None):
     print("correctness:", json.dumps(checks), flush=True)
 
     def save():
-        payload = dict(device=info, correctness=checks, settings=dict(radius=RADIUS, timestep=TIMESTEP, pour_time=POUR_TIME,
+        payload = dict(device=info, correctness=checks, settings=dict(grains=args.grains, radius=RADIUS, timestep=TIMESTEP, pour_time=POUR_TIME,
                                                   pour_steps=pour_steps, iterations=ITERATIONS,
                                                   ls_iterations=LS_ITERATIONS, chunk=CHUNK, drop=DROP),
                        results=results, elapsed_s=time.perf_counter() - t_begin)
-        (out / "realizations_gpu.json").write_text(json.dumps(payload, indent=1, default=float))
-        (out / "realizations_gpu.txt").write_text(table(results) + "\n")
+        (out / f"realizations_gpu{tag}.json").write_text(json.dumps(payload, indent=1, default=float))
+        (out / f"realizations_gpu{tag}.txt").write_text(table(results) + "\n")
 
     for impl, n, nworld in plan:
         left = args.budget_s - (time.perf_counter() - t_begin)
@@ -498,7 +520,7 @@ def main(argv=None):
             continue
         t0 = time.perf_counter()
         try:
-            rec = run_config(impl, n, nworld, min(args.cap_s, max(5.0, left - 15)), pour_steps)
+            rec = run_config(impl, n, nworld, min(args.cap_s, max(5.0, left - 15)), pour_steps, args.grains)
         except Exception as exc:  # noqa: BLE001 - record and go on
             rec = dict(impl=impl, N=n, B=nworld, status="error", reason=f"{type(exc).__name__}: {exc}",
                        trace=traceback.format_exc()[-2000:])

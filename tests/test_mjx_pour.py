@@ -47,14 +47,25 @@ def test_mjx_jax_pour_gives_finite_summaries_and_grains_inside(tmp_path):
 @pytest.mark.parametrize("change, match", [
     (dict(layers=(S.Layer(groups=(S.GrainGroup(size=S.SizeDistribution(kind="uniform", low=0.008, high=0.012)),)),)),
      "size distribution 'uniform'.*backend 'cpu'"),
-    (dict(layers=(S.Layer(groups=(S.GrainGroup(shape=S.GrainShape(kind="perlin")),)),)),
-     "random shape kind 'perlin'.*backend 'cpu'"),
+    (dict(layers=(S.Layer(cement=True),)), "cements.*backend 'cpu'"),
     (dict(protocol="dense"), "protocol 'dense'.*backend 'cpu'"),
     (dict(layers=(S.Layer(name="a"), S.Layer(name="b"))), "2 layers"),
 ])
 def test_unbatchable_specs_are_refused_with_a_reason(change, match):
     with pytest.raises(ValueError, match=match):
         mp.run_specs_mjx([tiny_spec(**change)], impl="jax")
+
+
+def test_perlin_worlds_of_one_batch_share_the_first_specs_shape_library():
+    perlin = S.GrainGroup(shape=S.GrainShape(kind="perlin", amplitude=0.3, unique_shapes=3))
+    specs = realization_specs(tiny_spec(layers=(S.Layer(groups=(perlin,), rest_time=0.05),)), 2)
+    plan = mp.plan_batch(specs, "jax")
+    assert plan.shape_library_seed == specs[0].seed
+    assert plan.mjx_model.nmesh >= 3  # the library's hulls are the model's meshes
+    # the worlds are staged from their own seeds
+    assert not np.allclose(plan.staged.qpos[0], plan.staged.qpos[1])
+    spheres = mp.plan_batch(realization_specs(tiny_spec(), 2), "jax")
+    assert spheres.shape_library_seed is None
 
 
 def test_specs_group_by_everything_but_the_seed():

@@ -888,8 +888,10 @@ def toy_sphere_box(radii: Sequence[float], half_extent: tuple[float, float] = (0
                    height: float = 0.2, walls: str = "plane", timestep: float = 0.004,
                    solver: str = "CG", iterations: int = 20, ls_iterations: int = 10,
                    solref: float = 0.02, friction: float = 0.5, density: float = 2650.0,
-                   positions: np.ndarray | None = None, extra_grain_type: str | None = None) -> mujoco.MjModel:
-    """Free spheres in a rectangular box: a stand-in for the scene builder in tests.
+                   positions: np.ndarray | None = None, extra_grain_type: str | None = None,
+                   meshes: Sequence[np.ndarray] | None = None) -> mujoco.MjModel:
+    """Free spheres (or convex meshes) in a rectangular box: a stand-in for the scene builder
+    in tests and benchmarks.
 
     The floor is the plane z = 0; the four walls are inward-facing planes (``walls='plane'``)
     or 1 cm thick boxes (``walls='box'``) at x = +-hx, y = +-hy.
@@ -908,6 +910,8 @@ def toy_sphere_box(radii: Sequence[float], half_extent: tuple[float, float] = (0
         positions: (n, 3) initial body positions; default a loose grid above the floor.
         extra_grain_type: add one more free grain of this geom type ('ellipsoid', 'cylinder',
             'box') for compatibility tests.
+        meshes: convex grain shapes, each a (k, 3) vertex array (m, centred); grain i is
+            ``meshes[i % len(meshes)]`` instead of a sphere (``radii`` then only sets the layout).
 
     Returns:
         The compiled model.
@@ -952,11 +956,17 @@ def toy_sphere_box(radii: Sequence[float], half_extent: tuple[float, float] = (0
         k = np.arange(n)
         positions = np.stack([(k % nx - (nx - 1) / 2) * c, (k // nx % ny - (ny - 1) / 2) * c,
                               radii.max() * 1.5 + (k // (nx * ny)) * c], 1)
+    for k, verts in enumerate(meshes or ()):
+        spec.add_mesh(name=f"shape{k}", uservert=np.asarray(verts, float).ravel().tolist())
     for i, (r, p) in enumerate(zip(radii, np.asarray(positions, float))):
         b = wb.add_body(name=f"grain{i}", pos=p.tolist())
         b.add_freejoint()
-        b.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[r, 0, 0], density=density, friction=fr,
-                   solref=[solref, 1])
+        if meshes:
+            b.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=f"shape{i % len(meshes)}", density=density,
+                       friction=fr, solref=[solref, 1])
+        else:
+            b.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[r, 0, 0], density=density, friction=fr,
+                       solref=[solref, 1])
     if extra_grain_type is not None:
         t = {"ellipsoid": mujoco.mjtGeom.mjGEOM_ELLIPSOID, "cylinder": mujoco.mjtGeom.mjGEOM_CYLINDER,
              "box": mujoco.mjtGeom.mjGEOM_BOX}[extra_grain_type]

@@ -170,8 +170,6 @@ def check_batchable(spec) -> None:
     Raises:
         ValueError: names the reason and suggests backend 'cpu'.
     """
-    from .population import RANDOM_SHAPE_KINDS
-
     if spec.protocol != "loose":
         raise _cpu_only(f"protocol '{spec.protocol}' (shaking{' and a lid' if spec.protocol == 'compacted' else ''}):"
                         " only the 'loose' pour is expressed as a batched staged pour")
@@ -190,10 +188,6 @@ def check_batchable(spec) -> None:
             raise _cpu_only(
                 f"{where}: size distribution '{g.size.kind}' (every realization draws other diameters, so the "
                 "populations differ in structure and cannot share one MJX model; only 'constant' sizes batch)")
-        if g.shape.kind in RANDOM_SHAPE_KINDS:
-            raise _cpu_only(
-                f"{where}: random shape kind '{g.shape.kind}' (every realization draws other meshes, which are "
-                "part of the MJX model structure)")
 
 
 def _group_key(spec) -> str:
@@ -233,6 +227,15 @@ class BatchPlan:
     @property
     def nworld(self) -> int:
         return len(self.specs)
+
+    @property
+    def shape_library_seed(self) -> int | None:
+        """Seed of the spec whose random shapes (Perlin, deformed cube) every world of the
+        batch uses (the first spec's), or None when no shape is random."""
+        from .population import RANDOM_SHAPE_KINDS
+
+        random = any(g.shape.kind in RANDOM_SHAPE_KINDS for layer in self.specs[0].layers for g in layer.groups)
+        return int(self.specs[0].seed) if random else None
 
 
 def _footprint(container, clearance: float) -> tuple[float, float]:
@@ -308,7 +311,7 @@ def finish_packs(plan: BatchPlan, qpos: np.ndarray, provenance: dict | None = No
         sim.data.qvel[:] = 0.0
         prov = {"seed": spec.seed, "particula_mj": __version__, "mujoco": mujoco.__version__,
                 "numpy": np.__version__, "solver": plan.opts.to_dict(), "backend": "mjx", "world": w,
-                "batch_size": plan.nworld, **(provenance or {})}
+                "batch_size": plan.nworld, "shape_library_seed": plan.shape_library_seed, **(provenance or {})}
         pack = assemble_pack(spec, sim, prov, None)
         prov.update(check_pack(pack, plan.pop.radius))
         packs.append(pack)
