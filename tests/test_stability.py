@@ -19,7 +19,7 @@ preset unless the case is about a preset. For every case the same checks run
   warning would be reported there by name and count).
 
 The case sizes keep the whole file under ~4 minutes on a 2-core machine; bigger variants
-are in ``benchmarks/accuracy_cost.py``. Remaining limits are documented in docs/presets.md.
+(``--scale`` x the grains) are in ``benchmarks/stability.py``. Remaining limits are documented in docs/presets.md.
 """
 
 import numpy as np
@@ -144,8 +144,8 @@ def test_grains_dropped_from_a_great_height():
 
 def test_the_largest_timestep_a_preset_allows():
     """Preset 'fast' (the largest relative timestep) on spheres and Perlin grains mixed: its
-    documented worst overlap is ~7 % of d_min (docs/presets.md, polydisperse packs), hence
-    the 7 % bound (this pack: ~2 %)."""
+    worst overlap on this mix is 5-6 % of d_min at 320-800 grains (benchmarks/stability.py),
+    hence the 7 % bound (this pack: ~2 %); polydisperse packs reach ~11 % (docs/presets.md)."""
     shapes = (group(name="spheres"), group(S.GrainShape(kind="perlin", amplitude=0.5, unique_shapes=8), name="perlin"))
     p = build_pack(one_layer(*shapes, n=80, solver=S.SolverSettings(preset="fast")))
     check_stable(p, pen=0.07)

@@ -47,7 +47,7 @@ class Preset:
 
 
 PRESETS: dict[str, Preset] = {
-    "fast": Preset(0.125, "CG", 30, 1e-6, "elliptic", 2.0, 0.02, True, 0.05, 0.03, (0.9, 0.95)),
+    "fast": Preset(0.125, "CG", 50, 1e-6, "elliptic", 2.0, 0.02, True, 0.05, 0.03, (0.9, 0.95)),
     "balanced": Preset(0.03125, "CG", 50, 1e-8, "elliptic", 2.5, 0.01, True, 0.03, 0.02, (0.95, 0.99)),
     "accurate": Preset(0.02, "CG", 100, 1e-10, "elliptic", 3.0, 0.005, True, 0.015, 0.01, (0.95, 0.99)),
 }
