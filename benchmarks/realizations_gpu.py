@@ -38,30 +38,29 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _backend():
-    """particula_mj/sim/mjx_backend.py, loaded by path: it needs only numpy, mujoco and jax, so
-    the device machine needs none of the package's other dependencies."""
+def _load_by_path(module: str):
+    """particula_mj/sim/<module>.py loaded by its path as ``particula_mj_<module>`` (once)."""
     import importlib.util
-    name = "particula_mj_mjx_backend"
+    name = f"particula_mj_{module}"
     if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(name, ROOT / "particula_mj" / "sim" / "mjx_backend.py")
+        spec = importlib.util.spec_from_file_location(name, ROOT / "particula_mj" / "sim" / f"{module}.py")
         mod = importlib.util.module_from_spec(spec)
         sys.modules[name] = mod
         spec.loader.exec_module(mod)
     return sys.modules[name]
+
+
+def _backend():
+    """particula_mj/sim/mjx_backend.py, loaded by path: it needs only numpy, mujoco and jax, so
+    the device machine needs none of the package's other dependencies."""
+    return _load_by_path("mjx_backend")
 
 
 def _pour():
     """particula_mj/sim/mjx_pour.py loaded by path (its device side needs mjx_backend only)."""
-    import importlib.util
     _backend()
-    name = "particula_mj_mjx_pour"
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(name, ROOT / "particula_mj" / "sim" / "mjx_pour.py")
-        mod = importlib.util.module_from_spec(spec)
-        sys.modules[name] = mod
-        spec.loader.exec_module(mod)
-    return sys.modules[name]
+    return _load_by_path("mjx_pour")
+
 
 RADIUS = 0.01          # m, sphere radius (DESIGN's measured 1000-sphere pour)
 TIMESTEP = 0.004       # s
