@@ -332,7 +332,7 @@ def table(results):
 
 
 def mjx_check(folder: Path, out: Path, impl: str, solver: str | None = None, iterations: int | None = None,
-              max_time: float | None = None, tag: str = "") -> dict:
+              max_time: float | None = None, tag: str = "", settle_factor: float = 1.0) -> dict:
     """Pour a batch staged on the host by ``run_specs_mjx``'s planner (scene.mjb, staged.npz
     in ``folder``, written here by :func:`prepare_check`) until rest; the final qpos go to
     ``out/mjx_check.npz`` for :func:`compare_check` to turn into packs."""
@@ -355,12 +355,13 @@ def mjx_check(folder: Path, out: Path, impl: str, solver: str | None = None, ite
         snap_steps.append(steps)
         snaps.append(qpos.astype(np.float32))
 
-    res = mp_.pour_until_rest(batch, st, settle_speed=float(z["settle_speed"]),
+    res = mp_.pour_until_rest(batch, st, settle_speed=settle_factor * float(z["settle_speed"]),
                               max_time=max_time or float(z["max_time"]), min_time=float(z["min_time"]), on_segment=keep)
     wall = time.perf_counter() - t0
     np.savez(out / f"mjx_check{tag}.npz", qpos=res.qpos, steps=res.steps, at_rest=res.at_rest, max_speed=res.max_speed,
              wall=wall, impl=impl, snapshots=np.stack(snaps), snapshot_steps=np.array(snap_steps))
-    rec = dict(impl=impl, solver=solver, iterations=int(m.opt.iterations), B=int(st.qpos.shape[0]), nq=int(m.nq),
+    rec = dict(impl=impl, solver=solver, iterations=int(m.opt.iterations), settle_factor=settle_factor,
+               B=int(st.qpos.shape[0]), nq=int(m.nq),
                steps=res.steps, sim_time=res.sim_time,
                at_rest=res.at_rest, wall_s=wall, first_chunk_s=res.wall["compile"], **res.diagnostics)
     (out / f"mjx_check{tag}.json").write_text(json.dumps(rec, indent=1, default=float))
@@ -451,6 +452,8 @@ def main(argv=None):
     ap.add_argument("--iterations", type=int, help="--mjx-check: override the solver iterations")
     ap.add_argument("--max-time", type=float, help="--mjx-check: override the time limit, s simulated")
     ap.add_argument("--tag", default="", help="--mjx-check: output name suffix")
+    ap.add_argument("--settle-factor", type=float, default=1.0,
+                    help="--mjx-check: freeze a world when its fastest grain is below this x the settle speed")
     ap.add_argument("--cpu-pool", type=int, default=0, metavar="W",
                     help="only time W CPU pours at once per N in a W-process pool")
     ap.add_argument("--prepare-check", metavar="DIR", help="host: stage the backend check's batch into DIR")
@@ -471,7 +474,8 @@ def main(argv=None):
         return
     if args.mjx_check or args.cpu_pool:
         if args.mjx_check:
-            rec = mjx_check(Path(args.mjx_check), out, args.impl, args.solver, args.iterations, args.max_time, args.tag)
+            rec = mjx_check(Path(args.mjx_check), out, args.impl, args.solver, args.iterations, args.max_time, args.tag,
+                            args.settle_factor)
             print("mjx_check:", json.dumps(rec, default=float), flush=True)
         if args.cpu_pool:
             steps = int(math.ceil(round(POUR_TIME / TIMESTEP) / CHUNK) * CHUNK)
