@@ -332,7 +332,7 @@ def table(results):
 
 
 def mjx_check(folder: Path, out: Path, impl: str, solver: str | None = None, iterations: int | None = None,
-              max_time: float | None = None, tag: str = "", settle_factor: float = 1.0) -> dict:
+              max_time: float | None = None, tag: str = "", settle_factor: float | None = None) -> dict:
     """Pour a batch staged on the host by ``run_specs_mjx``'s planner (scene.mjb, staged.npz
     in ``folder``, written here by :func:`prepare_check`) until rest; the final qpos go to
     ``out/mjx_check.npz`` for :func:`compare_check` to turn into packs."""
@@ -355,6 +355,8 @@ def mjx_check(folder: Path, out: Path, impl: str, solver: str | None = None, ite
         snap_steps.append(steps)
         snaps.append(qpos.astype(np.float32))
 
+    if settle_factor is None:
+        settle_factor = mp_.FREEZE_SPEED_FACTOR  # as run_specs_mjx
     res = mp_.pour_until_rest(batch, st, settle_speed=settle_factor * float(z["settle_speed"]),
                               max_time=max_time or float(z["max_time"]), min_time=float(z["min_time"]), on_segment=keep)
     wall = time.perf_counter() - t0
@@ -452,8 +454,9 @@ def main(argv=None):
     ap.add_argument("--iterations", type=int, help="--mjx-check: override the solver iterations")
     ap.add_argument("--max-time", type=float, help="--mjx-check: override the time limit, s simulated")
     ap.add_argument("--tag", default="", help="--mjx-check: output name suffix")
-    ap.add_argument("--settle-factor", type=float, default=1.0,
-                    help="--mjx-check: freeze a world when its fastest grain is below this x the settle speed")
+    ap.add_argument("--settle-factor", type=float, default=None,
+                    help="--mjx-check: freeze a world when its fastest grain is below this x the settle speed "
+                         "(default: mjx_pour.FREEZE_SPEED_FACTOR, as backend 'mjx')")
     ap.add_argument("--cpu-pool", type=int, default=0, metavar="W",
                     help="only time W CPU pours at once per N in a W-process pool")
     ap.add_argument("--prepare-check", metavar="DIR", help="host: stage the backend check's batch into DIR")

@@ -47,6 +47,12 @@ REST_CHUNKS = 2
 """Consecutive chunk ends with every world's fastest grain below the settle speed = at rest."""
 CHUNK_SECONDS = 0.05
 """Simulated seconds per jitted chunk (NaN / budget checks and the rest test in between)."""
+FREEZE_SPEED_FACTOR = 0.5
+"""A world is frozen once its fastest grain is below this x the spec's settle speed (at two
+chunk ends in a row). Measured (benchmarks/RESULTS.md, "the porosity check"; 16 worlds of 250
+spheres, MuJoCo Warp): freezing at the settle speed itself left the packs 0.007 looser in
+bulk porosity than backend 'cpu' (outside the 95 % intervals), at half of it they agreed in
+bulk and interior porosity, for 1.85x the simulated time."""
 STAGING_SPACING = 1.05
 """Staging lattice cell over the largest grain's bounding diameter (see :func:`plan_batch`)."""
 WALL_CLEARANCE = 0.02
@@ -370,12 +376,13 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
             chunk = max(1, int(round(chunk_time / plan.opts.timestep)))
             batch = mb.MjxBatch(plan.mjx_model, plan.nworld, impl=impl, chunk_steps=chunk, budget=budget)
             rest = plan.specs[0].layers[0].rest_time
-            res = pour_until_rest(batch, plan.staged, settle_speed=plan.opts.settle_speed,
+            res = pour_until_rest(batch, plan.staged, settle_speed=FREEZE_SPEED_FACTOR * plan.opts.settle_speed,
                                   max_time=plan.opts.max_layer_time, min_time=rest)
             if not res.at_rest:
                 raise LayerNotSettled(
                     f"MJX batch of {plan.nworld} world(s): not at rest after {res.sim_time:.2f} s simulated (fastest "
-                    f"grain {float(res.max_speed.max()):.3g} m/s, settle speed {plan.opts.settle_speed:.3g} m/s): "
+                    f"grain {float(res.max_speed.max()):.3g} m/s, freezing below {FREEZE_SPEED_FACTOR} x the settle "
+                    f"speed {plan.opts.settle_speed:.3g} m/s): "
                     "raise solver.max_layer_time or solver.settle_speed")
             t1 = time.perf_counter()
             prov = {"mjx": {"impl": impl, "steps": res.steps, "simulated_time": res.sim_time,
