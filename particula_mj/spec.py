@@ -476,16 +476,26 @@ class PackSpec:
         _choice("protocol", self.protocol, PROTOCOLS)
         _require("layers", self.layers, len(self.layers) >= 1, "a pack needs at least one layer")
         _positive("gravity", self.gravity)
-        if self.lid.enabled or self.protocol == "compacted":
+        if self.uses_lid:
             _require("lid.enabled", self.lid.enabled, self.container.open_top,
                      "a lid needs a container with open_top = true")
-        if (self.lid.enabled or self.protocol == "compacted") and self.lid.mode == "height":
+        if self.uses_lid and self.lid.mode == "height":
             _require("lid.height", self.lid.height, self.lid.height is not None and self.lid.height < self.container.size[2],
                      f"must be below the container height ({self.container.size[2]} m)")
-        if self.protocol in ("dense", "compacted") or any(layer.shake != "none" for layer in self.layers):
+        if self.uses_shaker:
             _require("shaking.translational", self.shaking.translational,
                      self.shaking.translational or self.shaking.rotational,
                      "shaking needs translational or rotational motion (or both) to be true")
+
+    @property
+    def uses_lid(self) -> bool:
+        """The scene has a lid: asked for (``lid.enabled``) or implied by protocol 'compacted'."""
+        return self.lid.enabled or self.protocol == "compacted"
+
+    @property
+    def uses_shaker(self) -> bool:
+        """The container is shaken: by the protocol ('dense', 'compacted') or by a layer's ``shake``."""
+        return self.protocol in ("dense", "compacted") or any(layer.shake != "none" for layer in self.layers)
 
     # -- editing -----------------------------------------------------------------------
     def with_value(self, path: str, value: Any) -> "PackSpec":

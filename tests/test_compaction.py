@@ -25,7 +25,7 @@ from particula_mj.sim.deposit import inside_container
 from particula_mj.sim.monitor import interior_solid_fraction, pack_interior
 from particula_mj.sim.population import plan_population
 from particula_mj.sim.presets import resolve_solver
-from particula_mj.sim.protocol import build_pack, pour_layer
+from particula_mj.sim.protocol import build_pack, new_pack_scene, pour_layer
 
 N = 700
 BOX = S.Container(size=(1.0, 1.0, 1.5))
@@ -244,13 +244,7 @@ def test_cemented_layer_moves_with_the_shaken_container():
 
 def _scene(spec, with_grains=True):
     pop = plan_population(spec)
-    opts = resolve_solver(spec.solver, float(pop.diameter.min()), spec.gravity)
-    shaking = spec.shaking if spec.protocol != "loose" or any(l.shake != "none" for l in spec.layers) else None
-    lid = spec.lid if spec.lid.enabled or spec.protocol == "compacted" else None
-    layout = builder.scene_layout(pop, opts.drop_height, lid is not None)
-    mjs = builder.new_scene(pop, opts, spec.gravity, shaking, lid, layout)
-    if shaking is not None:
-        compaction.Shaker.attach(mjs, spec.shaking, pop, opts, spec.seed)
+    opts, layout, mjs, _ = new_pack_scene(spec, pop)
     if with_grains:
         builder.add_grains(mjs, pop, np.arange(pop.n), opts, layout)
     return mjs.compile(), pop

@@ -15,11 +15,10 @@ from particula_mj import spec as S
 from particula_mj.analysis.contacts import geometric_contacts
 from particula_mj.pack import CONTAINER_ID
 from particula_mj.scene import builder
-from particula_mj.sim import compaction
 from particula_mj.sim.cpu import Simulation
 from particula_mj.sim.population import plan_population
 from particula_mj.sim.presets import resolve_solver
-from particula_mj.sim.protocol import build_pack, pour_layer
+from particula_mj.sim.protocol import build_pack, new_pack_scene, pour_layer
 
 SLEEP = int(mujoco.mjtEnableBit.mjENBL_SLEEP)
 SMALL_BOX = dict(size=(0.06, 0.06, 0.06), auto_size=False)
@@ -36,13 +35,7 @@ def scene(spec, released=True):
     """(MjSpec, Population, SolverOptions, SceneLayout) of ``spec`` with every grain added
     (and marked released when ``released``), as build_pack assembles it."""
     pop = plan_population(spec)
-    opts = resolve_solver(spec.solver, float(pop.diameter.min()), spec.gravity)
-    shaking = spec.shaking if spec.protocol != "loose" or any(l.shake != "none" for l in spec.layers) else None
-    lid = spec.lid if spec.lid.enabled or spec.protocol == "compacted" else None
-    layout = builder.scene_layout(pop, opts.drop_height, lid is not None)
-    mjs = builder.new_scene(pop, opts, spec.gravity, shaking, lid, layout)
-    if shaking is not None:
-        compaction.Shaker.attach(mjs, spec.shaking, pop, opts, spec.seed)
+    opts, layout, mjs, _ = new_pack_scene(spec, pop)
     builder.add_grains(mjs, pop, np.arange(pop.n), opts, layout)
     if released:
         builder.set_released_in_spec(mjs, np.arange(pop.n))

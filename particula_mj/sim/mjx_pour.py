@@ -261,7 +261,7 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
     from ..scene import builder
     from .cpu import RELEASED, Simulation
     from .population import plan_population
-    from .presets import resolve_solver
+    from .protocol import new_pack_scene
 
     specs = list(specs)
     for s in specs:
@@ -270,9 +270,7 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
         raise ValueError("one MJX batch holds specs that differ only by their seed")
     spec = specs[0]
     pop = plan_population(spec)
-    opts = resolve_solver(spec.solver, float(pop.diameter.min()), spec.gravity)
-    layout = builder.scene_layout(pop, opts.drop_height, False)
-    mjs = builder.new_scene(pop, opts, spec.gravity, None, None, layout)
+    opts, layout, mjs, _ = new_pack_scene(spec, pop)  # no lid, no shaker: check_batchable
     idx = np.arange(pop.n)
     builder.add_grains(mjs, pop, idx, opts, layout)
     builder.set_released_in_spec(mjs, idx)

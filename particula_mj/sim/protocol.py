@@ -206,6 +206,26 @@ def check_pack(pack: Pack, radius: np.ndarray) -> dict:
     return {"unsupported_grains": int((moving & ~touched).sum()), "max_penetration": float(max(pen, 0.0))}
 
 
+def new_pack_scene(spec: PackSpec, pop: Population):
+    """The solver options and the empty scene (container, lid, shaker; no grains yet) that
+    :func:`build_pack` pours ``pop`` into: a lid and a shaker only where the spec uses them,
+    and a lid's pressure (its force cap in height mode) shortening the timestep (see
+    :func:`~particula_mj.sim.presets.resolve_solver`).
+
+    Returns:
+        (SolverOptions, SceneLayout, MjSpec, Shaker or None).
+    """
+    from . import compaction
+
+    opts = resolve_solver(spec.solver, float(pop.diameter.min()), spec.gravity,
+                          pressure=spec.lid.pressure if spec.uses_lid else 0.0, density=float(pop.density.min()))
+    layout = builder.scene_layout(pop, opts.drop_height, spec.uses_lid)
+    mjs = builder.new_scene(pop, opts, spec.gravity, spec.shaking if spec.uses_shaker else None,
+                            spec.lid if spec.uses_lid else None, layout)
+    shaker = compaction.Shaker.attach(mjs, spec.shaking, pop, opts, spec.seed) if spec.uses_shaker else None
+    return opts, layout, mjs, shaker
+
+
 def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
     """Build the pack described by ``spec`` with MuJoCo on the CPU.
 
@@ -222,16 +242,8 @@ def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
     t = time.perf_counter()
     pop = plan_population(spec)
     wall["grains"] = time.perf_counter() - t
-    needs_shaker = spec.protocol in ("dense", "compacted") or any(l.shake != "none" for l in spec.layers)
-    needs_lid = spec.lid.enabled or spec.protocol == "compacted"
-    # a lid's pressure (its force cap in height mode) shortens the timestep: see resolve_solver
-    opts = resolve_solver(spec.solver, float(pop.diameter.min()), spec.gravity,
-                          pressure=spec.lid.pressure if needs_lid else 0.0, density=float(pop.density.min()))
     t = time.perf_counter()
-    layout = builder.scene_layout(pop, opts.drop_height, needs_lid)
-    mjs = builder.new_scene(pop, opts, spec.gravity, spec.shaking if needs_shaker else None,
-                            spec.lid if needs_lid else None, layout)
-    shaker = compaction.Shaker.attach(mjs, spec.shaking, pop, opts, spec.seed) if needs_shaker else None
+    opts, layout, mjs, shaker = new_pack_scene(spec, pop)
     sim = Simulation(pop, opts, mjs, layout)
     if shaker is not None:
         shaker.bind(sim)
@@ -262,7 +274,7 @@ def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
             t = time.perf_counter()
             layers.append({"protocol_shake": compaction.shake_until_plateau(sim, shaker, spec.shaking, bar)})
             wall["shake"] = time.perf_counter() - t
-        if needs_lid:
+        if spec.uses_lid:
             t = time.perf_counter()
             lid_state, lid_diag = compaction.press(sim, spec.lid, bar)
             layers.append({"press": lid_diag})
