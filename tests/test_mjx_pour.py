@@ -1,7 +1,7 @@
 """backend='mjx' from PackSpecs (sim/mjx_pour.py): impl='jax' on the CPU with a tiny scene.
 
 One JIT compile of a 7-sphere scene (~30-40 s on a 2-core machine). The Warp path needs CUDA;
-its check against the CPU pour runs on the device (benchmarks/realizations_gpu.py --mjx-check).
+its check against the CPU pour runs on the device (benchmarks/realizations.py --mjx-check).
 """
 
 import math

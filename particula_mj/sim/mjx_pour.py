@@ -22,7 +22,7 @@ differ in structure between realizations (non-constant size distributions, rando
 several layers, cementing or disappearing layers, shaking and lids (use backend 'cpu').
 
 :func:`pour_until_rest` needs only ``mjx_backend`` (numpy, mujoco, jax): this module can be
-loaded by its file path after ``mjx_backend`` (``benchmarks/realizations_gpu.py`` does so on
+loaded by its file path after ``mjx_backend`` (``benchmarks/realizations.py`` does so on
 the device machine, which lacks the package's other dependencies).
 """
 
@@ -38,7 +38,7 @@ import numpy as np
 
 try:
     from . import mjx_backend as mb
-except ImportError:  # loaded by path (benchmarks/realizations_gpu.py): mjx_backend too
+except ImportError:  # loaded by path (benchmarks/realizations.py): mjx_backend too
     import sys
 
     mb = sys.modules["particula_mj_mjx_backend"]

@@ -2,7 +2,7 @@
 
 One device call runs everything (see docs/mjx.md, "Running on a GPU"):
 
-    export PYTHONPATH=/tmp/site:$PWD; python3 benchmarks/realizations_gpu.py
+    export PYTHONPATH=/tmp/site:$PWD; python3 benchmarks/realizations.py
 
 For each (impl, N grains, B worlds) of a priority-ordered list, until a wall-clock budget is
 spent: build the batch (impl='jax' first checks that it fits), compile the chunk function
