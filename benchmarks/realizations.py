@@ -33,6 +33,8 @@ import traceback
 from functools import lru_cache
 from pathlib import Path
 
+# as MjxBatch does, but before this script's own first JAX call (see mjx_backend.MjxBatch)
+os.environ.setdefault("XLA_PYTHON_CLIENT_PREALLOCATE", "false")
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -63,9 +65,11 @@ def _pour():
 
 
 RADIUS = 0.01          # m, sphere radius (DESIGN's measured 1000-sphere pour)
-TIMESTEP = 0.004       # s
+# --timestep / --cg-iterations override these (through the environment, so that the spawned
+# CPU-baseline processes see the same values)
+TIMESTEP = float(os.environ.get("REALIZATIONS_TIMESTEP", 0.004))    # s
 POUR_TIME = 3.0        # s simulated: a 1000-sphere CPU pour is at rest after ~3 s
-ITERATIONS = 10        # CG iterations
+ITERATIONS = int(os.environ.get("REALIZATIONS_CG_ITERATIONS", 10))  # CG iterations
 LS_ITERATIONS = 5
 CHUNK = 50             # steps per jitted chunk (overflow/NaN check in between)
 DROP = 4 * RADIUS      # m, drop height of the CPU pour (2 diameters) -> fall-speed cap
@@ -442,6 +446,7 @@ def cpu_pool(ns, workers: int, pour_steps: int, out: Path | None = None, grains:
 
 
 def main(argv=None):
+    global TIMESTEP, ITERATIONS
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--budget-s", type=float, default=470.0, help="wall seconds for the GPU plan")
     ap.add_argument("--cap-s", type=float, default=25.0, help="stepping seconds per configuration")
@@ -466,7 +471,15 @@ def main(argv=None):
     ap.add_argument("--grains", choices=("sphere", "perlin"), default="sphere",
                     help="grain shape of the timing plan and --cpu-pool (perlin: amplitude 0.2 hulls, 32 vertices)")
     ap.add_argument("--plan", help="timing plan as impl:N:B,... (default: the built-in plan)")
+    ap.add_argument("--timestep", type=float, help=f"timing plan and --cpu-pool: timestep, s (default {TIMESTEP})")
+    ap.add_argument("--cg-iterations", type=int, help=f"timing plan and --cpu-pool: CG iterations (default {ITERATIONS})")
     args = ap.parse_args(argv)
+    if args.timestep is not None:
+        TIMESTEP = args.timestep
+        os.environ["REALIZATIONS_TIMESTEP"] = repr(args.timestep)
+    if args.cg_iterations is not None:
+        ITERATIONS = args.cg_iterations
+        os.environ["REALIZATIONS_CG_ITERATIONS"] = str(args.cg_iterations)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     if args.prepare_check:
@@ -488,7 +501,7 @@ def main(argv=None):
     plan = QUICK_PLAN if args.quick else PLAN
     if args.plan:
         plan = [(i, int(n), int(b)) for i, n, b in (item.split(":") for item in args.plan.split(","))]
-    tag = "" if args.grains == "sphere" else "_" + args.grains
+    tag = ("" if args.grains == "sphere" else "_" + args.grains) + (f"_dt{TIMESTEP * 1e3:g}ms" if args.timestep else "")
     pour_steps = 100 if args.quick else int(round(POUR_TIME / TIMESTEP))
     pour_steps = int(math.ceil(pour_steps / CHUNK) * CHUNK)
     cpu_ns = (8, 27) if args.quick else (100, 250, 500, 1000)

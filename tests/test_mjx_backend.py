@@ -117,6 +117,36 @@ def test_stage_pour_cells_do_not_overlap_and_release_bottom_first():
     assert math.isclose(st.schedule.max_fall_speed, math.sqrt(2 * 9.81 * 0.02))
 
 
+def test_mesh_grains_are_bounded_by_their_farthest_vertex_and_staged_without_contact():
+    """MuJoCo's geom_rbound of a mesh is its bounding box's corner; the layout uses the
+    farthest vertex (a 1.6x smaller cell made Perlin staging columns 4x taller)."""
+    rng = np.random.default_rng(0)
+    meshes = []
+    for _ in range(3):
+        v = rng.normal(size=(24, 3))
+        v *= (0.005 * (1 + 0.3 * rng.random(24)) / np.linalg.norm(v, axis=1))[:, None]
+        meshes.append(v - v.mean(0))
+    m = mb.toy_sphere_box([0.0065] * 30, (0.03, 0.03), meshes=meshes)
+    lay = mb.grain_layout(m)
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    for i, b in enumerate(lay.body):
+        g = int(np.flatnonzero(m.geom_bodyid == b)[0])
+        k = int(m.geom_dataid[g])
+        verts = m.mesh_vert[m.mesh_vertadr[k]:m.mesh_vertadr[k] + m.mesh_vertnum[k]]
+        world = verts @ d.geom_xmat[g].reshape(3, 3).T + d.geom_xpos[g]       # vertices in the world
+        assert math.isclose(lay.rbound[i], np.linalg.norm(world - d.xpos[b], axis=1).max(), rel_tol=1e-9)
+        assert lay.rbound[i] < 0.8 * m.geom_rbound[g]
+    st = mb.stage_pour(m, seed=1, nworld=2, half_extent=(0.028, 0.028), z_start=0.05)
+    for w in range(2):
+        d.qpos[:] = st.qpos[w]
+        mujoco.mj_forward(m, d)
+        grain_geoms = set(np.flatnonzero(np.isin(m.geom_bodyid, lay.body)).tolist())
+        touching = [(c.geom1, c.geom2) for c in d.contact[:d.ncon]
+                    if c.geom1 in grain_geoms and c.geom2 in grain_geoms and c.dist < 0]
+        assert touching == []                  # no staged grains overlap, whatever their turn
+
+
 def test_stage_pour_same_seed_same_worlds_whatever_the_batch():
     m = mb.toy_sphere_box([0.005] * 12, (0.02, 0.02))
     kw = dict(half_extent=(0.018, 0.018), z_start=0.03)

@@ -388,7 +388,8 @@ class GrainLayout:
         body: (n,) body ids.
         qposadr: (n,) first qpos index (position x, y, z then quaternion w, x, y, z).
         dofadr: (n,) first dof index (linear velocity in the world frame, then angular).
-        rbound: (n,) radius of a sphere about the body origin holding all its geoms, m.
+        rbound: (n,) radius of a sphere about the body origin holding all its geoms, m
+            (meshes: their farthest vertex).
         q_grain: (nq,) grain index of each qpos entry, n where it belongs to no grain.
         v_grain: (nv,) grain index of each dof, n where it belongs to no grain.
     """
@@ -429,8 +430,23 @@ def grain_layout(model: mujoco.MjModel) -> GrainLayout:
     for i, b in enumerate(body):
         gs = np.flatnonzero(gbody == b)
         if len(gs):
-            rbound[i] = np.max(np.linalg.norm(model.geom_pos[gs], axis=1) + model.geom_rbound[gs])
+            rbound[i] = max(_geom_reach(model, g) for g in gs)
     return GrainLayout(body, qadr, vadr, rbound, q_grain, v_grain)
+
+
+def _geom_reach(model: mujoco.MjModel, g: int) -> float:
+    """Farthest point of geom ``g`` from its body's origin, m. A mesh is bounded by its
+    vertices (MuJoCo's ``geom_rbound`` of a mesh is its bounding box's corner, up to ~1.7x
+    farther); other geoms by ``geom_pos`` + ``geom_rbound``."""
+    pos = np.asarray(model.geom_pos[g], float)
+    mesh = int(model.geom_dataid[g]) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH else -1
+    if mesh < 0:
+        return float(np.linalg.norm(pos) + model.geom_rbound[g])
+    start, count = int(model.mesh_vertadr[mesh]), int(model.mesh_vertnum[mesh])
+    rot = np.zeros(9)
+    mujoco.mju_quat2Mat(rot, np.asarray(model.geom_quat[g], float))
+    verts = np.asarray(model.mesh_vert[start:start + count], float) @ rot.reshape(3, 3).T + pos
+    return float(np.linalg.norm(verts, axis=1).max())
 
 
 @dataclass(frozen=True)
@@ -662,6 +678,10 @@ class MjxBatch:
             raise ValueError(f"nworld = {nworld!r}: must be >= 1")
         if chunk_steps < 1:
             raise ValueError(f"chunk_steps = {chunk_steps!r}: must be >= 1")
+        # MuJoCo Warp allocates CUDA memory (graphs, collision scratch) beside XLA; JAX's
+        # default grab of 75 % of the GPU made that fail at 1000 Perlin grains x 256 worlds
+        # on an H100. Takes effect only if JAX has not started its GPU backend yet.
+        os.environ.setdefault("XLA_PYTHON_CLIENT_PREALLOCATE", "false")
         import jax
         from mujoco import mjx
         self.model = model
