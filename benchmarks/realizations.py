@@ -471,6 +471,8 @@ def main(argv=None):
     ap.add_argument("--grains", choices=("sphere", "perlin"), default="sphere",
                     help="grain shape of the timing plan and --cpu-pool (perlin: amplitude 0.2 hulls, 32 vertices)")
     ap.add_argument("--plan", help="timing plan as impl:N:B,... (default: the built-in plan)")
+    ap.add_argument("--skip-correctness", action="store_true",
+                    help="timing plan: skip the MJX-vs-CPU and overflow checks (a short device call)")
     ap.add_argument("--timestep", type=float, help=f"timing plan and --cpu-pool: timestep, s (default {TIMESTEP})")
     ap.add_argument("--cg-iterations", type=int, help=f"timing plan and --cpu-pool: CG iterations (default {ITERATIONS})")
     args = ap.parse_args(argv)
@@ -501,7 +503,8 @@ def main(argv=None):
     plan = QUICK_PLAN if args.quick else PLAN
     if args.plan:
         plan = [(i, int(n), int(b)) for i, n, b in (item.split(":") for item in args.plan.split(","))]
-    tag = ("" if args.grains == "sphere" else "_" + args.grains) + (f"_dt{TIMESTEP * 1e3:g}ms" if args.timestep else "")
+    tag = ("" if args.grains == "sphere" else "_" + args.grains) + (f"_dt{TIMESTEP * 1e3:g}ms" if args.timestep else "") \
+        + (f"_cg{ITERATIONS}" if args.cg_iterations else "")
     pour_steps = 100 if args.quick else int(round(POUR_TIME / TIMESTEP))
     pour_steps = int(math.ceil(pour_steps / CHUNK) * CHUNK)
     cpu_ns = (8, 27) if args.quick else (100, 250, 500, 1000)
@@ -518,7 +521,7 @@ def main(argv=None):
     except Exception:  # noqa: BLE001
         have_warp = False
     results = []
-    checks = correctness(["jax", "warp"] if have_warp else ["jax"])
+    checks = {} if args.skip_correctness else correctness(["jax", "warp"] if have_warp else ["jax"])
     print("correctness:", json.dumps(checks), flush=True)
 
     def save():
