@@ -227,6 +227,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     """Vary one spec field over values with several realizations each; table + HDF5."""
     from .sim.batch import sweep
 
+    if args.spec is not None and Path(args.spec).suffix.lower() not in (".toml", ".txt") and not Path(args.spec).exists():
+        # no spec file given: argparse filled 'spec' with the field and 'parameter' with a value
+        args.spec, args.parameter, args.values = None, args.spec, [args.parameter, *args.values]
     spec, _, out = spec_and_output(args)
     table = sweep(spec, args.parameter, args.values, realizations=args.realizations, backend=args.backend,
                   workers=args.workers, scheduler=args.scheduler, out_dir=args.packs, wall_band=args.wall_band)

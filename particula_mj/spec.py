@@ -29,6 +29,9 @@ class SpecError(ValueError):
         self.allowed = allowed
         super().__init__(f"{field_name} = {value!r}: {allowed}")
 
+    def __reduce__(self):  # picklable: a worker process's error reaches the caller intact
+        return SpecError, (self.field, self.value, self.allowed)
+
     def prefixed(self, prefix: str) -> "SpecError":
         return SpecError(f"{prefix}.{self.field}" if prefix else self.field, self.value, self.allowed)
 

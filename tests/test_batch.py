@@ -54,3 +54,17 @@ def test_sweep_table_shape_finite_values_and_round_trip(tmp_path):
 def test_bad_backend_is_named():
     with pytest.raises(S.SpecError, match="backend"):
         run_specs([tiny_spec()], backend="gpu")
+
+
+def test_errors_of_pool_workers_survive_pickling():
+    """A worker's exception crosses the process pool by pickle: a SpecError or ContainerFull
+    that could not be rebuilt broke the pool ('terminated abruptly') instead."""
+    import pickle
+
+    from particula_mj.sim.deposit import ContainerFull
+    e = pickle.loads(pickle.dumps(S.SpecError("container.size", (1.0, 1.0, 1.5), "too small")))
+    assert (e.field, e.value, e.allowed, str(e)) == ("container.size", (1.0, 1.0, 1.5), "too small",
+                                                      "container.size = (1.0, 1.0, 1.5): too small")
+    f = pickle.loads(pickle.dumps(ContainerFull(0.12, 0.1)))
+    assert "0.12 m" in str(f) and (f.pile_top, f.ceiling) == (0.12, 0.1)
+

@@ -67,6 +67,11 @@ def test_particula_file_runs_and_converts(tmp_path):
     (["run", "--out", "pack.txt"], "--out"),
     (["analyze", "missing.h5"], "not found"),
     (["sweep", "grain_count", "10", "--backend", "cpu", "--out", "x.csv"], "--out"),
+    # no spec file and two values: the field is not mistaken for a spec file
+    (["sweep", "layers.0.groups.0.shape.amplitude", "0.1", "abc"], "layers[0].groups[0].shape.amplitude = 'abc'"),
+    # an error raised inside the process pool reaches the user as the same one line
+    (["sweep", "layers.0.groups.0.shape.amplitude", "0.1", "0.4", "--workers", "2", "--realizations", "1",
+      "--set", "grain_count=60"], "container.size"),   # too few grains for the auto-sized box
 ])
 def test_bad_input_is_one_line_exit_2(argv, needle, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)

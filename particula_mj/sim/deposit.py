@@ -153,9 +153,13 @@ class ContainerFull(RuntimeError):
     """The pile reached the top of the walls before the layer was deposited."""
 
     def __init__(self, pile_top: float, ceiling: float):
+        self.pile_top, self.ceiling = pile_top, ceiling
         super().__init__(f"the pile ({pile_top:.4g} m) reached the top of the container walls ({ceiling:.4g} m) "
                          f"before every grain was released: enlarge container.size, set container.auto_size = true "
                          f"or raise container.estimated_porosity")
+
+    def __reduce__(self):  # picklable across the process pool
+        return ContainerFull, (self.pile_top, self.ceiling)
 
 
 def _footprint(c: ContainerGeometry) -> float:
