@@ -70,6 +70,7 @@ RADIUS = 0.01          # m, sphere radius (DESIGN's measured 1000-sphere pour)
 TIMESTEP = float(os.environ.get("REALIZATIONS_TIMESTEP", 0.004))    # s
 POUR_TIME = 3.0        # s simulated: a 1000-sphere CPU pour is at rest after ~3 s
 ITERATIONS = int(os.environ.get("REALIZATIONS_CG_ITERATIONS", 10))  # CG iterations
+PERLIN_ITERATIONS = 50  # --grains perlin: at CG 10 Warp's (float32) Perlin pours let grains out
 LS_ITERATIONS = 5
 CHUNK = 50             # steps per jitted chunk (overflow/NaN check in between)
 DROP = 4 * RADIUS      # m, drop height of the CPU pour (2 diameters) -> fall-speed cap
@@ -474,14 +475,17 @@ def main(argv=None):
     ap.add_argument("--skip-correctness", action="store_true",
                     help="timing plan: skip the MJX-vs-CPU and overflow checks (a short device call)")
     ap.add_argument("--timestep", type=float, help=f"timing plan and --cpu-pool: timestep, s (default {TIMESTEP})")
-    ap.add_argument("--cg-iterations", type=int, help=f"timing plan and --cpu-pool: CG iterations (default {ITERATIONS})")
+    ap.add_argument("--cg-iterations", type=int,
+                    help=f"timing plan and --cpu-pool: CG iterations (default {ITERATIONS}; {PERLIN_ITERATIONS} "
+                         "with --grains perlin)")
     args = ap.parse_args(argv)
     if args.timestep is not None:
         TIMESTEP = args.timestep
         os.environ["REALIZATIONS_TIMESTEP"] = repr(args.timestep)
-    if args.cg_iterations is not None:
-        ITERATIONS = args.cg_iterations
-        os.environ["REALIZATIONS_CG_ITERATIONS"] = str(args.cg_iterations)
+    cg = args.cg_iterations if args.cg_iterations is not None else PERLIN_ITERATIONS if args.grains == "perlin" else None
+    if cg is not None:
+        ITERATIONS = cg
+        os.environ["REALIZATIONS_CG_ITERATIONS"] = str(cg)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     if args.prepare_check:
