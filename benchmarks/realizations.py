@@ -446,6 +446,21 @@ def cpu_pool(ns, workers: int, pour_steps: int, out: Path | None = None, grains:
     return recs
 
 
+def steps_per_pour(quick: bool = False) -> int:
+    """Steps of one pour (POUR_TIME at TIMESTEP; 100 for --quick), in whole chunks."""
+    steps = 100 if quick else int(round(POUR_TIME / TIMESTEP))
+    return int(math.ceil(steps / CHUNK) * CHUNK)
+
+
+def _positive(kind):
+    def parse(text):
+        value = kind(text)
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"{text!r}: must be > 0")
+        return value
+    return parse
+
+
 def main(argv=None):
     global TIMESTEP, ITERATIONS
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -474,8 +489,8 @@ def main(argv=None):
     ap.add_argument("--plan", help="timing plan as impl:N:B,... (default: the built-in plan)")
     ap.add_argument("--skip-correctness", action="store_true",
                     help="timing plan: skip the MJX-vs-CPU and overflow checks (a short device call)")
-    ap.add_argument("--timestep", type=float, help=f"timing plan and --cpu-pool: timestep, s (default {TIMESTEP})")
-    ap.add_argument("--cg-iterations", type=int,
+    ap.add_argument("--timestep", type=_positive(float), help=f"timing plan and --cpu-pool: timestep, s (default {TIMESTEP})")
+    ap.add_argument("--cg-iterations", type=_positive(int),
                     help=f"timing plan and --cpu-pool: CG iterations (default {ITERATIONS}; {PERLIN_ITERATIONS} "
                          "with --grains perlin)")
     args = ap.parse_args(argv)
@@ -500,8 +515,7 @@ def main(argv=None):
                             args.settle_factor)
             print("mjx_check:", json.dumps(rec, default=float), flush=True)
         if args.cpu_pool:
-            steps = int(math.ceil(round(POUR_TIME / TIMESTEP) / CHUNK) * CHUNK)
-            cpu_pool((100, 250, 500, 1000), args.cpu_pool, steps, out, args.grains)
+            cpu_pool((100, 250, 500, 1000), args.cpu_pool, steps_per_pour(), out, args.grains)
         return
     t_begin = time.perf_counter()
     plan = QUICK_PLAN if args.quick else PLAN
@@ -509,8 +523,7 @@ def main(argv=None):
         plan = [(i, int(n), int(b)) for i, n, b in (item.split(":") for item in args.plan.split(","))]
     tag = ("" if args.grains == "sphere" else "_" + args.grains) + (f"_dt{TIMESTEP * 1e3:g}ms" if args.timestep else "") \
         + (f"_cg{ITERATIONS}" if args.cg_iterations else "")
-    pour_steps = 100 if args.quick else int(round(POUR_TIME / TIMESTEP))
-    pour_steps = int(math.ceil(pour_steps / CHUNK) * CHUNK)
+    pour_steps = steps_per_pour(args.quick)
     cpu_ns = (8, 27) if args.quick else (100, 250, 500, 1000)
     pool = None
     cpu_jobs = []

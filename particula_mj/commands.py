@@ -227,7 +227,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     """Vary one spec field over values with several realizations each; table + HDF5."""
     from .sim.batch import sweep
 
-    if args.spec is not None and Path(args.spec).suffix.lower() not in (".toml", ".txt") and not Path(args.spec).exists():
+    spec_path = Path(args.spec) if args.spec is not None else None
+    if spec_path and spec_path.suffix.lower() not in (".toml", *PARTICULA_SUFFIXES) and not spec_path.exists():
         # no spec file given: argparse filled 'spec' with the field and 'parameter' with a value
         args.spec, args.parameter, args.values = None, args.spec, [args.parameter, *args.values]
     spec, _, out = spec_and_output(args)
