@@ -26,8 +26,8 @@ import numpy as np
 
 from particula_mj import spec as S
 from particula_mj.sim.monitor import pack_interior
-from particula_mj.sim.cpu import SimulationDiverged
-from particula_mj.sim.protocol import LayerNotSettled, build_pack
+from particula_mj.errors import LayerNotSettled, SimulationDiverged
+from particula_mj.sim.protocol import build_pack
 
 D = 0.01
 

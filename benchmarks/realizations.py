@@ -33,35 +33,31 @@ import traceback
 from functools import lru_cache
 from pathlib import Path
 
-# as MjxBatch does, but before this script's own first JAX call (see mjx_backend.MjxBatch)
+# as MjxBatch does, but before this script's own first JAX call (see mjx.backend.MjxBatch)
 os.environ.setdefault("XLA_PYTHON_CLIENT_PREALLOCATE", "false")
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _load_by_path(module: str):
-    """particula_mj/sim/<module>.py loaded by its path as ``particula_mj_<module>`` (once)."""
-    import importlib.util
-    name = f"particula_mj_{module}"
-    if name not in sys.modules:
-        spec = importlib.util.spec_from_file_location(name, ROOT / "particula_mj" / "sim" / f"{module}.py")
-        mod = importlib.util.module_from_spec(spec)
-        sys.modules[name] = mod
-        spec.loader.exec_module(mod)
-    return sys.modules[name]
+if str(ROOT) not in sys.path:  # run as a script from anywhere: the package is the checkout's
+    sys.path.insert(0, str(ROOT))
 
 
 def _backend():
-    """particula_mj/sim/mjx_backend.py, loaded by path: it needs only numpy, mujoco and jax, so
-    the device machine needs none of the package's other dependencies."""
-    return _load_by_path("mjx_backend")
+    """particula_mj.sim.mjx, whose names load on first use: its backend, staging and toy
+    modules need only numpy, mujoco and jax, so the device machine needs none of the
+    package's other dependencies."""
+    from particula_mj.sim import mjx
+
+    return mjx
 
 
 def _pour():
-    """particula_mj/sim/mjx_pour.py loaded by path (its device side needs mjx_backend only)."""
-    _backend()
-    return _load_by_path("mjx_pour")
+    """particula_mj.sim.mjx.pour (its device side needs numpy, mujoco and jax only)."""
+    from particula_mj.sim.mjx import pour
+
+    return pour
 
 
 RADIUS = 0.01          # m, sphere radius (DESIGN's measured 1000-sphere pour)
@@ -391,7 +387,7 @@ def prepare_check(folder: Path, realizations: int, grains: int) -> None:
     """Host (needs the package): plan the MJX batch of ``realizations`` of :func:`check_spec`
     with run_specs_mjx's planner and write the model and staged pour for :func:`mjx_check`."""
     import mujoco
-    from particula_mj.sim import mjx_pour as mp_
+    from particula_mj.sim.mjx import pour as mp_
     from particula_mj.sim.batch import realization_specs
     folder.mkdir(parents=True, exist_ok=True)
     plan = mp_.plan_batch(realization_specs(check_spec(grains), realizations), "warp")
@@ -406,7 +402,7 @@ def prepare_check(folder: Path, realizations: int, grains: int) -> None:
 def compare_check(result: Path, realizations: int, grains: int, wall_band: float, workers: int) -> dict:
     """Host: packs and summaries from the device's final qpos, versus backend 'cpu' packs of
     the same specs; mean, std and 95% CI of the porosities of each backend."""
-    from particula_mj.sim import mjx_pour as mp_
+    from particula_mj.sim.mjx import pour as mp_
     from particula_mj.sim.batch import METRICS, SweepTable, realization_specs, run_specs, summarize
     specs = realization_specs(check_spec(grains), realizations)
     z = np.load(result)
@@ -477,7 +473,7 @@ def main(argv=None):
     ap.add_argument("--tag", default="", help="--mjx-check: output name suffix")
     ap.add_argument("--settle-factor", type=float, default=None,
                     help="--mjx-check: freeze a world when its fastest grain is below this x the settle speed "
-                         "(default: mjx_pour.FREEZE_SPEED_FACTOR, as backend 'mjx')")
+                         "(default: mjx.pour.FREEZE_SPEED_FACTOR, as backend 'mjx')")
     ap.add_argument("--cpu-pool", type=int, default=0, metavar="W",
                     help="only time W CPU pours at once per N in a W-process pool")
     ap.add_argument("--prepare-check", metavar="DIR", help="host: stage the backend check's batch into DIR")

@@ -2,9 +2,12 @@
 
 Subcommands register themselves in :func:`build_parser`; each has an ``_add_<name>_parser``
 function that defines its flags and a ``_cmd_<name>(args) -> int`` handler that does the
-work. Bad input anywhere (``ValueError``, including :class:`~particula_mj.spec.SpecError`,
+work. Bad input anywhere (``ValueError``, including :class:`~particula_mj.errors.SpecError`,
 and ``FileNotFoundError``) becomes one line ``particula-mj: error: <message>`` on stderr and
-exit code 2, never a traceback; argparse's own usage errors are cut to the same one line.
+exit code 2, never a traceback; argparse's own usage errors are cut to the same one line. A
+run that failed (:class:`~particula_mj.errors.RunFailed`: diverged, not settled, container
+full, a Warp budget overflow; any ``RuntimeError``) is one line ``particula-mj: failed: ...``
+and exit code 1.
 
 Adding a subcommand::
 
@@ -299,12 +302,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         commands = ", ".join(a.__name__[len("_add_"):-len("_parser")] for a in _SUBCOMMANDS)
         print(_error_line(f"a command is required: {commands} (see {PROG} --help)"), file=sys.stderr)
         return 2
+    from .errors import RunFailed, SpecError
+
     try:
         return int(args.handler(args) or 0)
-    except (ValueError, FileNotFoundError) as exc:
+    except (SpecError, ValueError, FileNotFoundError) as exc:  # bad input
         print(_error_line(str(exc) or type(exc).__name__), file=sys.stderr)
         return 2
-    except RuntimeError as exc:  # a run that failed (diverged, did not settle, grain escaped)
+    except (RunFailed, RuntimeError) as exc:  # a run that failed (diverged, did not settle, grain escaped)
         print(f"{PROG}: failed: {' '.join(str(exc).split())}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:

@@ -19,21 +19,7 @@ from typing import Any, get_args, get_origin, get_type_hints
 
 import tomli_w
 
-
-class SpecError(ValueError):
-    """A bad value in a spec: names the field, the value and what is allowed."""
-
-    def __init__(self, field_name: str, value: Any, allowed: str):
-        self.field = field_name
-        self.value = value
-        self.allowed = allowed
-        super().__init__(f"{field_name} = {value!r}: {allowed}")
-
-    def __reduce__(self):  # picklable: a worker process's error reaches the caller intact
-        return SpecError, (self.field, self.value, self.allowed)
-
-    def prefixed(self, prefix: str) -> "SpecError":
-        return SpecError(f"{prefix}.{self.field}" if prefix else self.field, self.value, self.allowed)
+from .errors import SpecError
 
 
 def _require(name: str, value: Any, ok: bool, allowed: str) -> None:

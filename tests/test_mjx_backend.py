@@ -10,7 +10,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from particula_mj.sim import mjx_backend as mb
+from particula_mj.sim import mjx as mb
 
 RADII = [0.010, 0.009, 0.011]
 

@@ -1,4 +1,4 @@
-"""backend='mjx' from PackSpecs (sim/mjx_pour.py): impl='jax' on the CPU with a tiny scene.
+"""backend='mjx' from PackSpecs (sim/mjx/pour.py): impl='jax' on the CPU with a tiny scene.
 
 One JIT compile of a 7-sphere scene (~30-40 s on a 2-core machine). The Warp path needs CUDA;
 its check against the CPU pour runs on the device (benchmarks/realizations.py --mjx-check).
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from particula_mj import spec as S
-from particula_mj.sim import mjx_pour as mp
+from particula_mj.sim.mjx import pour as mp
 from particula_mj.sim.batch import realization_specs, run_specs
 
 

@@ -10,7 +10,7 @@ Backends:
   a pack depends only on its spec, not on the worker that built it);
 * ``dask``: one task per realization on a ``dask.distributed`` cluster (a LocalCluster by
   default, or any scheduler address), gathered into the same table;
-* ``mjx``: see :mod:`particula_mj.sim.mjx_backend` (GPU batches of one model structure).
+* ``mjx``: see :mod:`particula_mj.sim.mjx` (GPU batches of one model structure).
 
 Each realization returns a :class:`Summary` (small, picklable); packs can be written to a
 folder on the side.
@@ -145,7 +145,7 @@ def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | No
             client.close()
             if cluster is not None:
                 cluster.close()
-    from .mjx_backend import run_specs_mjx  # noqa: PLC0415  (GPU path, optional)
+    from .mjx.pour import run_specs_mjx  # noqa: PLC0415  (GPU path, optional)
 
     return run_specs_mjx(specs, out_dir=out_dir, wall_band=wall_band)
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from ..errors import SimulationDiverged
 from ..pack import CONTAINER_ID, LID_ID, Contacts
 from ..scene import builder
 from .population import Population
@@ -22,10 +23,6 @@ from .presets import SolverOptions
 PENDING, PARKED, RELEASED, CEMENTED, REMOVED = range(5)
 _WARNINGS = ("mjWARN_INERTIA", "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL",
              "mjWARN_BADQPOS", "mjWARN_BADQVEL", "mjWARN_BADQACC", "mjWARN_BADCTRL")
-
-
-class SimulationDiverged(RuntimeError):
-    """The simulation produced NaN/Inf or MuJoCo reported bad accelerations."""
 
 
 @dataclass
@@ -66,6 +63,16 @@ class Simulation:
         self._index()
 
     # -- structure ------------------------------------------------------------------------
+    @classmethod
+    def all_released(cls, pop: Population, opts: SolverOptions, spec: mujoco.MjSpec,
+                     layout: builder.SceneLayout) -> "Simulation":
+        """A simulation of a scene whose grains are all in ``spec`` already, released (the
+        scene of an MJX batch: its packs' poses and contacts)."""
+        sim = cls(pop, opts, spec, layout)
+        sim.status[:] = RELEASED
+        sim._index()
+        return sim
+
     def _index(self) -> None:
         m = self.model
         n = self.pop.n
@@ -142,6 +149,12 @@ class Simulation:
         live = np.flatnonzero((self.status == RELEASED) | (self.status == PARKED))
         out[live] = self.qpos(live)
         return out
+
+    def reset_state(self, qpos: np.ndarray) -> None:
+        """Reset MjData to the model's defaults, then set ``qpos`` (nq,) and zero velocities."""
+        mujoco.mj_resetData(self.model, self.data)
+        self.data.qpos[:] = qpos
+        self.data.qvel[:] = 0.0
 
     def release(self, indices: np.ndarray, pos: np.ndarray, quat: np.ndarray, vel: np.ndarray) -> None:
         """Release parked grains at ``pos`` (k, 3) with orientation ``quat`` (k, 4) and

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from ..errors import ContainerFull
 from ..pack import ContainerGeometry
 
 RELEASE_TRIES = 12
@@ -147,19 +148,6 @@ class Depositor:
         vel = np.zeros((k, 3))
         vel[:, 2] = -self.v0
         return Release(np.array(out_i), np.array(out_p), quat, vel)
-
-
-class ContainerFull(RuntimeError):
-    """The pile reached the top of the walls before the layer was deposited."""
-
-    def __init__(self, pile_top: float, ceiling: float):
-        self.pile_top, self.ceiling = pile_top, ceiling
-        super().__init__(f"the pile ({pile_top:.4g} m) reached the top of the container walls ({ceiling:.4g} m) "
-                         f"before every grain was released: enlarge container.size, set container.auto_size = true "
-                         f"or raise container.estimated_porosity")
-
-    def __reduce__(self):  # picklable across the process pool
-        return ContainerFull, (self.pile_top, self.ceiling)
 
 
 def _footprint(c: ContainerGeometry) -> float:

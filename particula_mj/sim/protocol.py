@@ -19,6 +19,7 @@ import mujoco
 import numpy as np
 
 from .. import __version__
+from ..errors import LayerNotSettled, RunFailed
 from ..grains.metrics import grain_metrics
 from ..pack import LidState, Pack
 from ..scene import builder
@@ -32,10 +33,6 @@ TICK_SECONDS = 0.01
 """Simulated time between release/settle checks, s."""
 SETTLE_CHECKS = 3
 """Consecutive checks below the settle speed that count as 'at rest'."""
-
-
-class LayerNotSettled(RuntimeError):
-    """A layer did not come to rest within solver.max_layer_time."""
 
 
 @dataclass
@@ -187,7 +184,7 @@ def check_pack(pack: Pack, radius: np.ndarray) -> dict:
     """Final checks: every grain inside the container, and supported (touching something).
 
     Raises:
-        RuntimeError: a grain ended outside the container.
+        RunFailed: a grain ended outside the container.
     """
     c = pack.container
     inside = inside_container(c, pack.position, radius, tol=1e-6)
@@ -195,7 +192,7 @@ def check_pack(pack: Pack, radius: np.ndarray) -> dict:
     bad = np.flatnonzero(~(inside & below_top) & pack.active)
     if len(bad):
         i = int(bad[0])
-        raise RuntimeError(f"{len(bad)} grain(s) ended outside the container, e.g. grain {i} at "
+        raise RunFailed(f"{len(bad)} grain(s) ended outside the container, e.g. grain {i} at "
                            f"{np.round(pack.position[i], 5).tolist()} m (container {c.kind} {c.size} m): "
                            f"enlarge container.size or set container.auto_size = true")
     touched = np.zeros(pack.n, bool)

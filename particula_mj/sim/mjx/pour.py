@@ -6,8 +6,8 @@ only by their seed (the realizations of one spec) become one MJX batch, one worl
 1. host, CPU builder: the population (``plan_population``) and the MuJoCo scene
    (``scene_layout`` / ``new_scene`` / ``add_grains``) of the group's first spec, every grain
    added and marked released (collisions and gravity on, no parking);
-2. host: :func:`~.mjx_backend.check_mjx_compatible`, and each world staged with
-   :func:`~.mjx_backend.stage_pour` from its own spec's seed (so a world's pack depends on its
+2. host: :func:`~.backend.check_mjx_compatible`, and each world staged with
+   :func:`~.staging.stage_pour` from its own spec's seed (so a world's pack depends on its
    spec, not on the batch it ran in);
 3. device: :func:`pour_until_rest` steps the batch until every world is at rest (fastest
    released grain below the settle speed at the ends of two chunks in a row; a world at
@@ -21,9 +21,9 @@ What does not batch is refused with a ValueError before anything runs: populatio
 differ in structure between realizations (non-constant size distributions, random shapes),
 several layers, cementing or disappearing layers, shaking and lids (use backend 'cpu').
 
-:func:`pour_until_rest` needs only ``mjx_backend`` (numpy, mujoco, jax): this module can be
-loaded by its file path after ``mjx_backend`` (``benchmarks/realizations.py`` does so on
-the device machine, which lacks the package's other dependencies).
+The device side (:func:`pour_until_rest`) needs only numpy, mujoco and jax: the host side
+imports the rest of the package when it is called, so ``benchmarks/realizations.py`` can import
+this module on a device machine that lacks the package's other dependencies.
 """
 
 from __future__ import annotations
@@ -36,12 +36,9 @@ from typing import Any, Sequence
 import mujoco
 import numpy as np
 
-try:
-    from . import mjx_backend as mb
-except ImportError:  # loaded by path (benchmarks/realizations.py): mjx_backend too
-    import sys
-
-    mb = sys.modules["particula_mj_mjx_backend"]
+from ...errors import LayerNotSettled
+from .backend import IMPLS, MjxBatch, WarpBudget, check_mjx_compatible
+from .staging import ReleaseSchedule, StagedPour, grain_layout, stage_pour
 
 REST_CHUNKS = 2
 """Consecutive chunk ends with every world's fastest grain below the settle speed = at rest."""
@@ -59,7 +56,7 @@ WALL_CLEARANCE = 0.02
 """Staging lattice clearance from the walls, in largest grain diameters."""
 
 
-# --- device side: mjx_backend only -------------------------------------------------------------
+# --- device side: numpy, mujoco, jax only---------------------------------------------------------
 
 @dataclass
 class PourResult:
@@ -85,7 +82,7 @@ class PourResult:
     diagnostics: dict[str, Any] = field(default_factory=dict)
 
 
-def pour_until_rest(batch: "mb.MjxBatch", staged: "mb.StagedPour", *, settle_speed: float, max_time: float,
+def pour_until_rest(batch: MjxBatch, staged: StagedPour, *, settle_speed: float, max_time: float,
                     min_time: float = 0.0, segment_time: float = 0.1, on_segment=None) -> PourResult:
     """Step a staged batch until every world is at rest, or ``max_time`` simulated seconds.
 
@@ -101,7 +98,7 @@ def pour_until_rest(batch: "mb.MjxBatch", staged: "mb.StagedPour", *, settle_spe
 
     Args:
         batch: the MJX batch (its ``chunk_steps`` sets the check interval).
-        staged: staged initial states and release schedule (:func:`~.mjx_backend.stage_pour`).
+        staged: staged initial states and release schedule (:func:`~.staging.stage_pour`).
         settle_speed: m/s.
         max_time: simulated seconds before giving up (the result then has ``at_rest`` False).
         min_time: simulated seconds to run at least after the last release.
@@ -138,7 +135,7 @@ def pour_until_rest(batch: "mb.MjxBatch", staged: "mb.StagedPour", *, settle_spe
         rel = np.maximum(release - done, 0)
         rel[frozen] = frozen_step
         qvel = np.where(frozen[:, None], 0.0, qvel)
-        res = batch.run(qpos, qvel, mb.ReleaseSchedule(rel.astype(np.int32), staged.schedule.max_fall_speed),
+        res = batch.run(qpos, qvel, ReleaseSchedule(rel.astype(np.int32), staged.schedule.max_fall_speed),
                         nsteps=n)
         if nseg == 0:
             wall["compile"] = res.wall.get("first_chunk", math.nan)
@@ -216,7 +213,8 @@ class BatchPlan:
         specs: the batch's specs, one a world.
         pop, opts, layout: population, solver options, scene layout (of the first spec).
         mjspec: the scene (every grain added, released).
-        model: the compiled CPU model (float64, used for the contacts).
+        sim: the CPU simulation of the scene, every grain released (float64: the packs'
+            poses and contacts).
         mjx_model: the model handed to MJX (sleeping off).
         staged: staged pour, world i from ``specs[i].seed``.
     """
@@ -226,9 +224,9 @@ class BatchPlan:
     opts: Any
     layout: Any
     mjspec: mujoco.MjSpec
-    model: mujoco.MjModel
+    sim: Any
     mjx_model: mujoco.MjModel
-    staged: "mb.StagedPour"
+    staged: StagedPour
 
     @property
     def nworld(self) -> int:
@@ -238,7 +236,7 @@ class BatchPlan:
     def shape_library_seed(self) -> int | None:
         """Seed of the spec whose random shapes (Perlin, deformed cube) every world of the
         batch uses (the first spec's), or None when no shape is random."""
-        from .population import RANDOM_SHAPE_KINDS
+        from ..population import RANDOM_SHAPE_KINDS
 
         random = any(g.shape.kind in RANDOM_SHAPE_KINDS for layer in self.specs[0].layers for g in layer.groups)
         return int(self.specs[0].seed) if random else None
@@ -258,10 +256,10 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
         ValueError: a spec that does not batch (:func:`check_batchable`), specs that differ by
             more than the seed, or a pair of geoms ``impl`` cannot collide.
     """
-    from ..scene import builder
-    from .cpu import RELEASED, Simulation
-    from .population import plan_population
-    from .protocol import new_pack_scene
+    from ...scene import builder
+    from ..cpu import Simulation
+    from ..population import plan_population
+    from ..protocol import new_pack_scene
 
     specs = list(specs)
     for s in specs:
@@ -274,27 +272,22 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
     idx = np.arange(pop.n)
     builder.add_grains(mjs, pop, idx, opts, layout)
     builder.set_released_in_spec(mjs, idx)
-    sim = Simulation(pop, opts, mjs, layout)
-    sim.status[:] = RELEASED
-    sim._index()  # noqa: SLF001  (every grain live: the pack's contacts and poses)
-    model = sim.model
+    sim = Simulation.all_released(pop, opts, mjs, layout)  # the packs' contacts and poses
     mjx_model = mjs.compile()
     mjx_model.opt.enableflags &= ~int(mujoco.mjtEnableBit.mjENBL_SLEEP)
-    mb.check_mjx_compatible(mjx_model, impl)
+    check_mjx_compatible(mjx_model, impl)
     d_max = float(2 * pop.radius.max())
     half = _footprint(pop.container, WALL_CLEARANCE * d_max)
     drop = opts.drop_height * float(pop.diameter.mean())
-    lay = mb.grain_layout(mjx_model)
+    lay = grain_layout(mjx_model)
     spacing = STAGING_SPACING if spacing is None else spacing
-    worlds = [mb.stage_pour(mjx_model, int(s.seed), 1, half_extent=half, z_start=float(pop.container.size[2]),
+    worlds = [stage_pour(mjx_model, int(s.seed), 1, half_extent=half, z_start=float(pop.container.size[2]),
                             drop_height=drop, rate=opts.deposition_rate, spacing=spacing, layout=lay) for s in specs]
-    staged = mb.StagedPour(np.concatenate([w.qpos for w in worlds]), np.concatenate([w.qvel for w in worlds]),
-                           mb.ReleaseSchedule(np.concatenate([w.schedule.release_step for w in worlds]),
+    staged = StagedPour(np.concatenate([w.qpos for w in worlds]), np.concatenate([w.qvel for w in worlds]),
+                           ReleaseSchedule(np.concatenate([w.schedule.release_step for w in worlds]),
                                               worlds[0].schedule.max_fall_speed),
                            worlds[0].cell, worlds[0].grid, worlds[0].top)
-    plan = BatchPlan(specs, pop, opts, layout, mjs, model, mjx_model, staged)
-    plan._sim = sim  # type: ignore[attr-defined]
-    return plan
+    return BatchPlan(specs, pop, opts, layout, mjs, sim, mjx_model, staged)
 
 
 def finish_packs(plan: BatchPlan, qpos: np.ndarray, provenance: dict | None = None) -> list:
@@ -304,15 +297,13 @@ def finish_packs(plan: BatchPlan, qpos: np.ndarray, provenance: dict | None = No
     Raises:
         RuntimeError: a grain ended outside the container (``check_pack``).
     """
-    from .. import __version__
-    from .protocol import assemble_pack, check_pack
+    from ... import __version__
+    from ..protocol import assemble_pack, check_pack
 
-    sim = plan._sim  # type: ignore[attr-defined]
+    sim = plan.sim
     packs = []
     for w, spec in enumerate(plan.specs):
-        mujoco.mj_resetData(sim.model, sim.data)
-        sim.data.qpos[:] = qpos[w]
-        sim.data.qvel[:] = 0.0
+        sim.reset_state(qpos[w])
         prov = {"seed": spec.seed, "particula_mj": __version__, "mujoco": mujoco.__version__,
                 "numpy": np.__version__, "solver": plan.opts.to_dict(), "backend": "mjx", "world": w,
                 "batch_size": plan.nworld, "shape_library_seed": plan.shape_library_seed, **(provenance or {})}
@@ -333,7 +324,7 @@ def _default_impl() -> str:
 
 def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float = 4.0, impl: str | None = None,
                   max_batch: int | None = None, chunk_time: float = CHUNK_SECONDS,
-                  budget: "mb.WarpBudget | None" = None) -> list:
+                  budget: WarpBudget | None = None) -> list:
     """Build every spec with MJX, the realizations of one spec batched; results in input order.
 
     Args:
@@ -343,7 +334,7 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
         impl: 'warp' (default where JAX sees a GPU) or 'jax' (default elsewhere).
         max_batch: most worlds per batch (None: a whole group of realizations).
         chunk_time: simulated seconds per jitted chunk.
-        budget: impl='warp' budgets (default :func:`~.mjx_backend.warp_budget`).
+        budget: impl='warp' budgets (default :func:`~.backend.warp_budget`).
 
     Returns:
         One :class:`~.batch.Summary` per spec.
@@ -354,12 +345,11 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
     """
     from pathlib import Path
 
-    from .batch import summarize
-    from .protocol import LayerNotSettled
+    from ..batch import summarize
 
     impl = impl or _default_impl()
-    if impl not in mb.IMPLS:
-        raise ValueError(f"impl = {impl!r}: must be one of {', '.join(mb.IMPLS)}")
+    if impl not in IMPLS:
+        raise ValueError(f"impl = {impl!r}: must be one of {', '.join(IMPLS)}")
     specs = list(specs)
     for s in specs:
         check_batchable(s)
@@ -372,7 +362,7 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
             plan = plan_batch([specs[i] for i in ids], impl)
             t_plan = time.perf_counter() - t0
             chunk = max(1, int(round(chunk_time / plan.opts.timestep)))
-            batch = mb.MjxBatch(plan.mjx_model, plan.nworld, impl=impl, chunk_steps=chunk, budget=budget)
+            batch = MjxBatch(plan.mjx_model, plan.nworld, impl=impl, chunk_steps=chunk, budget=budget)
             rest = plan.specs[0].layers[0].rest_time
             res = pour_until_rest(batch, plan.staged, settle_speed=FREEZE_SPEED_FACTOR * plan.opts.settle_speed,
                                   max_time=plan.opts.max_layer_time, min_time=rest)
