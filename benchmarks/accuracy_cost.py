@@ -50,8 +50,8 @@ from pathlib import Path
 import numpy as np
 
 from particula_mj import spec as S
-from particula_mj.sim.population import plan_population
-from particula_mj.sim.presets import PRESETS, Preset
+from particula_mj.plan.population import plan_population
+from particula_mj.plan.presets import PRESETS, Preset
 
 HERE = Path(__file__).resolve().parent
 SCENES = ("spheres", "perlin0.2", "perlin0.5", "polydisperse")

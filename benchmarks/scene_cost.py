@@ -39,8 +39,8 @@ from particula_mj import spec as S
 from particula_mj.pack import Pack
 from particula_mj.scene import builder
 from particula_mj.sim import compaction
-from particula_mj.sim.population import plan_population
-from particula_mj.sim.presets import resolve_solver
+from particula_mj.plan.population import plan_population
+from particula_mj.plan.presets import resolve_solver
 
 SLEEP = int(mujoco.mjtEnableBit.mjENBL_SLEEP)
 

@@ -375,7 +375,7 @@ class SolverSettings:
     """MuJoCo settings; None means "chosen from the preset and the grains".
 
     Attributes:
-        preset: 'fast', 'balanced' or 'accurate' (see particula_mj.sim.presets).
+        preset: 'fast', 'balanced' or 'accurate' (see particula_mj.plan.presets).
         timestep: s; None: from the smallest grain (preset fraction of sqrt(d_min / g)).
         solver: 'Newton', 'CG' or 'PGS'.
         iterations: solver iterations.

@@ -23,8 +23,8 @@ from particula_mj.sim import compaction
 from particula_mj.sim.cpu import Simulation
 from particula_mj.sim.deposit import inside_container
 from particula_mj.sim.monitor import interior_solid_fraction, pack_interior
-from particula_mj.sim.population import plan_population
-from particula_mj.sim.presets import resolve_solver
+from particula_mj.plan.population import plan_population
+from particula_mj.plan.presets import resolve_solver
 from particula_mj.sim.protocol import build_pack, new_pack_scene, pour_layer
 
 N = 700

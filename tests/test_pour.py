@@ -91,7 +91,7 @@ def test_volume_proportions_give_equal_volumes():
     small = S.GrainGroup(name="small", size=S.SizeDistribution(kind="constant", diameter=0.006))
     large = S.GrainGroup(name="large", size=S.SizeDistribution(kind="constant", diameter=0.012))
     spec = S.PackSpec(grain_count=180, proportions_by="volume", layers=(S.Layer(groups=(small, large)),))
-    from particula_mj.sim.population import plan_population
+    from particula_mj.plan.population import plan_population
     pop = plan_population(spec)
     v = pop.volume
     v_small, v_large = v[pop.group == 0].sum(), v[pop.group == 1].sum()

@@ -16,8 +16,8 @@ from particula_mj.analysis.contacts import geometric_contacts
 from particula_mj.pack import CONTAINER_ID
 from particula_mj.scene import builder
 from particula_mj.sim.cpu import Simulation
-from particula_mj.sim.population import plan_population
-from particula_mj.sim.presets import resolve_solver
+from particula_mj.plan.population import plan_population
+from particula_mj.plan.presets import resolve_solver
 from particula_mj.sim.protocol import build_pack, new_pack_scene, pour_layer
 
 SLEEP = int(mujoco.mjtEnableBit.mjENBL_SLEEP)

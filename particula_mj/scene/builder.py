@@ -26,8 +26,8 @@ import mujoco
 import numpy as np
 
 from ..pack import ContainerGeometry
-from ..sim.population import Population
-from ..sim.presets import SolverOptions, damping_ratio
+from ..plan.population import Population
+from ..plan.presets import SolverOptions, damping_ratio
 from ..spec import Lid, Shaking
 
 GEOM = mujoco.mjtGeom

@@ -90,8 +90,8 @@ from ..scene import builder
 from ..spec import Lid, Shaking
 from .cpu import CEMENTED, PARKED, RELEASED, Simulation
 from .monitor import collision_volumes, interior_solid_fraction
-from .population import Population
-from .presets import SolverOptions
+from ..plan.population import Population
+from ..plan.presets import SolverOptions
 
 OMEGA_DT = 0.8
 """Container servo natural frequency x timestep (explicit spring term: keep well below 2)."""

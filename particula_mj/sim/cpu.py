@@ -17,8 +17,8 @@ import numpy as np
 from ..errors import SimulationDiverged
 from ..pack import CONTAINER_ID, LID_ID, Contacts
 from ..scene import builder
-from .population import Population
-from .presets import SolverOptions
+from ..plan.population import Population
+from ..plan.presets import SolverOptions
 
 PENDING, PARKED, RELEASED, CEMENTED, REMOVED = range(5)
 _WARNINGS = ("mjWARN_INERTIA", "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL",

@@ -26,8 +26,8 @@ from ..scene import builder
 from ..spec import Layer, PackSpec, dumps
 from .cpu import CEMENTED, RELEASED, Simulation
 from .deposit import Depositor, inside_container, pile_top
-from .population import Population, plan_population
-from .presets import SolverOptions, resolve_solver
+from ..plan.population import Population, plan_population
+from ..plan.presets import SolverOptions, resolve_solver
 
 TICK_SECONDS = 0.01
 """Simulated time between release/settle checks, s."""
@@ -207,7 +207,7 @@ def new_pack_scene(spec: PackSpec, pop: Population):
     """The solver options and the empty scene (container, lid, shaker; no grains yet) that
     :func:`build_pack` pours ``pop`` into: a lid and a shaker only where the spec uses them,
     and a lid's pressure (its force cap in height mode) shortening the timestep (see
-    :func:`~particula_mj.sim.presets.resolve_solver`).
+    :func:`~particula_mj.plan.presets.resolve_solver`).
 
     Returns:
         (SolverOptions, SceneLayout, MjSpec, Shaker or None).

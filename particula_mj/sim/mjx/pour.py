@@ -236,7 +236,7 @@ class BatchPlan:
     def shape_library_seed(self) -> int | None:
         """Seed of the spec whose random shapes (Perlin, deformed cube) every world of the
         batch uses (the first spec's), or None when no shape is random."""
-        from ..population import RANDOM_SHAPE_KINDS
+        from ...plan.population import RANDOM_SHAPE_KINDS
 
         random = any(g.shape.kind in RANDOM_SHAPE_KINDS for layer in self.specs[0].layers for g in layer.groups)
         return int(self.specs[0].seed) if random else None
@@ -258,7 +258,7 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
     """
     from ...scene import builder
     from ..cpu import Simulation
-    from ..population import plan_population
+    from ...plan.population import plan_population
     from ..protocol import new_pack_scene
 
     specs = list(specs)
