@@ -44,7 +44,7 @@ integrate), so sleeping is switched off while shaking and back on afterwards (se
 clipping, a region two mean diameters away from walls, floor and top surface). Shaking stops
 when the mean over the last ``plateau_window`` s exceeds the mean over the window before by
 less than ``plateau_tolerance``, or after ``duration`` s. The container then ramps back to its
-rest pose over one shaking step and the pack settles (:func:`protocol.run_until_rest`).
+rest pose over one shaking step and the pack settles (:func:`.settle.run_until_rest`).
 
 **Lid** (:func:`press`). The lid's weight is gravity-compensated, so its actuator alone sets
 the force on the pack (``lid.mass`` only sets its inertia). It is moved, while touching
@@ -92,6 +92,7 @@ from .cpu import CEMENTED, PARKED, RELEASED, Simulation
 from .monitor import collision_volumes, interior_solid_fraction
 from ..plan.population import Population
 from ..plan.presets import SolverOptions
+from .settle import report, run_until_rest, settle
 
 OMEGA_DT = 0.8
 """Container servo natural frequency x timestep (explicit spring term: keep well below 2)."""
@@ -406,7 +407,7 @@ def shake_until_plateau(sim: Simulation, shaker: Shaker, shaking: Shaking, progr
         sim: the simulation (bound to ``shaker``).
         shaker: the container's shaker.
         shaking: settings (period, duration, plateau window and tolerance).
-        progress: optional progress bar (``protocol.Progress``).
+        progress: optional progress bar (:class:`.settle.Progress`).
 
     Returns:
         diagnostics: shaking time (s), stop reason ('plateau' or 'duration'), interior solid
@@ -415,8 +416,6 @@ def shake_until_plateau(sim: Simulation, shaker: Shaker, shaking: Shaking, progr
         of any shaking step (m), the worst servo tracking error (fraction of the amplitude)
         and the settle diagnostics.
     """
-    from .protocol import run_until_rest
-
     opts = sim.opts
     steps = max(1, int(round(shaker.period / opts.timestep)))
     period = steps * opts.timestep
@@ -435,9 +434,7 @@ def shake_until_plateau(sim: Simulation, shaker: Shaker, shaking: Shaking, progr
             deepest = max(deepest, float(-sim.data.contact.dist[:n].min()))
         times.append(sim.data.time - t0)
         values.append(interior(sim, shaker).solid_fraction)
-        if progress is not None:
-            progress.update(int((sim.status >= RELEASED).sum()), sim.data.time, sim.kinetic_energy(),
-                            f"shaking phi={values[-1]:.4f}")
+        report(sim, progress, f"shaking phi={values[-1]:.4f}")
         rise = _plateau(times, values, shaking.plateau_window, shaking.plateau_tolerance)
         if rise is not None and rise < shaking.plateau_tolerance:
             reason = "plateau"
@@ -529,8 +526,6 @@ def press(sim: Simulation, lid: Lid, progress=None) -> tuple[LidState, dict]:
         penetration during the press and at the end (m), number of lid contacts, grains whose
         centroid is above the lid's lower face, lid speed at the end (m/s)).
     """
-    from .protocol import SETTLE_CHECKS, _tick_steps
-
     m, d, opts = sim.model, sim.data, sim.opts
     h = _lid_handles(sim)
     geom = int(m.body_geomadr[h.body])
@@ -566,32 +561,23 @@ def press(sim: Simulation, lid: Lid, progress=None) -> tuple[LidState, dict]:
         return abs(m.actuator_biasprm[a, 2] * d.qvel[h.vadr]) < LID_FORCE_TOLERANCE * force
 
     mujoco.mj_forward(m, d)
-    nstep = _tick_steps(opts)
     min_time, max_time = ramp_time + LID_HOLD, ramp_time + lid.press_time
-    worst, calm, at_rest = 0.0, 0, False
+    worst = 0.0
+
+    def record_penetration(_sim: Simulation) -> None:
+        nonlocal worst
+        worst = max(worst, _lid_penetration(sim, geom))
+
     _set_sleep(sim, False)
     try:
-        while True:
-            tick(d.time)
-            sim.step(nstep)
-            worst = max(worst, _lid_penetration(sim, geom))
-            live = sim.live()
-            vmax = float(sim.speeds(live).max()) if len(live) else 0.0
-            calm = calm + 1 if vmax < opts.settle_speed and lid_still() else 0
-            elapsed = d.time - t0
-            if progress is not None:
-                progress.update(int((sim.status >= RELEASED).sum()), d.time, sim.kinetic_energy(),
-                                "pressing with the lid")
-            if calm >= SETTLE_CHECKS and elapsed >= min_time:
-                at_rest = True
-                break
-            if elapsed > max_time:
-                warnings.warn(f"pressing with the lid: not at rest after {elapsed:.2f} s simulated (fastest grain "
-                              f"{vmax:.3g} m/s, lid {abs(d.qvel[h.vadr]):.3g} m/s); raise lid.press_time",
-                              stacklevel=2)
-                break
+        out = settle(sim, min_time, max_time, "pressing with the lid", progress, lambda _sim: tick(d.time),
+                     record_penetration, lid_still)
     finally:
         _set_sleep(sim, True)
+    at_rest, vmax = out.at_rest, out.max_speed
+    if not at_rest:
+        warnings.warn(f"pressing with the lid: not at rest after {out.time:.2f} s simulated (fastest grain "
+                      f"{vmax:.3g} m/s, lid {abs(d.qvel[h.vadr]):.3g} m/s); raise lid.press_time", stacklevel=2)
     force, pen, n = lid_contacts(sim)
     height = lid_height(sim)
     ids = np.flatnonzero((sim.status == RELEASED) | (sim.status == CEMENTED))

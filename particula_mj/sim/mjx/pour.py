@@ -56,7 +56,7 @@ WALL_CLEARANCE = 0.02
 """Staging lattice clearance from the walls, in largest grain diameters."""
 
 
-# --- device side: numpy, mujoco, jax only---------------------------------------------------------
+# --- device side: numpy, mujoco, jax only ---------------------------------------------------
 
 @dataclass
 class PourResult:
@@ -259,7 +259,7 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
     from ...scene import builder
     from ..cpu import Simulation
     from ...plan.population import plan_population
-    from ..protocol import new_pack_scene
+    from ..assemble import new_pack_scene
 
     specs = list(specs)
     for s in specs:
@@ -295,21 +295,17 @@ def finish_packs(plan: BatchPlan, qpos: np.ndarray, provenance: dict | None = No
     (float64, every grain awake), assembled and checked as the CPU pour's packs.
 
     Raises:
-        RuntimeError: a grain ended outside the container (``check_pack``).
+        RunFailed: a grain ended outside the container (``check_pack``).
     """
-    from ... import __version__
-    from ..protocol import assemble_pack, check_pack
+    from ..assemble import finish_pack, provenance as base_provenance
 
     sim = plan.sim
     packs = []
     for w, spec in enumerate(plan.specs):
         sim.reset_state(qpos[w])
-        prov = {"seed": spec.seed, "particula_mj": __version__, "mujoco": mujoco.__version__,
-                "numpy": np.__version__, "solver": plan.opts.to_dict(), "backend": "mjx", "world": w,
-                "batch_size": plan.nworld, "shape_library_seed": plan.shape_library_seed, **(provenance or {})}
-        pack = assemble_pack(spec, sim, prov, None)
-        prov.update(check_pack(pack, plan.pop.radius))
-        packs.append(pack)
+        prov = base_provenance(spec, plan.opts, "mjx", world=w, batch_size=plan.nworld,
+                               shape_library_seed=plan.shape_library_seed, **(provenance or {}))
+        packs.append(finish_pack(spec, sim, prov))
     return packs
 
 
