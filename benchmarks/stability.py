@@ -75,7 +75,7 @@ def _final_speed(prov: dict) -> float:
 
 
 def run_case(name: str, scale: float) -> dict:
-    from particula_mj.sim.deposit import inside_container
+    from particula_mj.container import inside_container
     from particula_mj.sim.protocol import build_pack
 
     spec, bound = case_specs(scale)[name]

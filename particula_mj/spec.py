@@ -291,13 +291,6 @@ class Container:
                  "must be in [0, 1)")
         _nonnegative("friction", self.friction)
 
-    @property
-    def footprint_area(self) -> float:
-        """Inner cross-section area, m^2."""
-        if self.kind == "cylinder":
-            return math.pi * self.size[0] ** 2 / 4
-        return self.size[0] * self.size[1]
-
 
 @dataclass(frozen=True)
 class Shaking:

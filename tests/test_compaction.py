@@ -21,7 +21,7 @@ from particula_mj.pack import ContainerGeometry
 from particula_mj.scene import builder
 from particula_mj.sim import compaction
 from particula_mj.sim.cpu import Simulation
-from particula_mj.sim.deposit import inside_container
+from particula_mj.container import inside_container
 from particula_mj.sim.monitor import interior_solid_fraction, pack_interior
 from particula_mj.plan.population import plan_population
 from particula_mj.plan.presets import resolve_solver

@@ -7,7 +7,7 @@ import pytest
 
 from particula_mj.grains.distributions import split_counts
 from particula_mj.particula_compat import read_parameters
-from particula_mj.sim.deposit import inside_container
+from particula_mj.container import inside_container
 from particula_mj.sim.protocol import build_pack
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "shared" / "particula-examples"

@@ -8,7 +8,7 @@ import pytest
 from scipy.stats import spearmanr
 
 from particula_mj import spec as S
-from particula_mj.sim.deposit import inside_container
+from particula_mj.container import inside_container
 from particula_mj.sim.protocol import build_pack
 
 

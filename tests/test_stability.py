@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 
 from particula_mj import spec as S
-from particula_mj.sim.deposit import inside_container
+from particula_mj.container import inside_container
 from particula_mj.sim.protocol import build_pack
 
 D = 0.01

@@ -45,6 +45,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 from scipy.spatial import ConvexHull, cKDTree
 
+from ..container import half_extent, inset_area, is_round
 from .raster import Grid, PackSolids, check_memory, pack_solids, rasterize
 
 DEFAULT_WALL_BAND = 4.0
@@ -134,11 +135,12 @@ class Region:
                 "radius": self.radius, "volume": self.volume}
 
 
-def _footprint(pack) -> tuple[str, float, float]:
+def _container_region(pack, z0: float, z1: float, inset: float = 0.0) -> Region:
+    """The container's inside between heights z0 and z1, shrunk by ``inset`` m at the walls."""
     c = pack.container
-    if c.kind == "cylinder":
-        return "cylinder", c.size[0] / 2, c.size[0] / 2
-    return "box", c.size[0] / 2, c.size[1] / 2
+    hx, hy = half_extent(c)
+    return Region(c.kind, (float(-hx + inset), float(-hy + inset), float(z0)),
+                  (float(hx - inset), float(hy - inset), float(z1)), float(hx - inset) if is_round(c) else None)
 
 
 def container_region(pack, top: float | None = None) -> Region:
@@ -149,10 +151,7 @@ def container_region(pack, top: float | None = None) -> Region:
         top: height of the top, m (default :func:`top_surface`).
     """
     top = top_surface(pack) if top is None else float(top)
-    kind, hx, hy = _footprint(pack)
-    if kind == "cylinder":
-        return Region.cylinder(hx, 0.0, top)
-    return Region.box((-hx, -hy, 0.0), (hx, hy, top))
+    return _container_region(pack, 0.0, top)
 
 
 def interior_region(pack, wall_band: float = DEFAULT_WALL_BAND, top: float | None = None,
@@ -175,7 +174,7 @@ def interior_region(pack, wall_band: float = DEFAULT_WALL_BAND, top: float | Non
     tb = wall_band if top_band is None else top_band
     if min(wall_band, fb, tb) < 0:
         raise ValueError(f"wall_band = {wall_band!r}: bands must be >= 0 mean diameters")
-    kind, hx, hy = _footprint(pack)
+    hx, hy = half_extent(pack.container)
     z0, z1 = fb * d, top - tb * d
     w = wall_band * d
     if z1 <= z0 or min(hx, hy) <= w:
@@ -184,9 +183,7 @@ def interior_region(pack, wall_band: float = DEFAULT_WALL_BAND, top: float | Non
             f"wall_band = {wall_band!r} (floor_band {fb!r}, top_band {tb!r}) mean diameters leaves no "
             f"interior in a container of half-width {min(hx, hy) / d:.3g} and pack height "
             f"{top / d:.3g} mean diameters; use a band < {lim:.3g}")
-    if kind == "cylinder":
-        return Region.cylinder(hx - w, z0, z1)
-    return Region.box((-hx + w, -hy + w, z0), (hx - w, hy - w, z1))
+    return _container_region(pack, z0, z1, w)
 
 
 def top_surface(pack, threshold: float = 0.5, smoothing: float = 1.0) -> float:
@@ -203,8 +200,7 @@ def top_surface(pack, threshold: float = 0.5, smoothing: float = 1.0) -> float:
     deq = np.asarray(pack.equivalent_diameter, float)[act]
     r = np.where(np.isfinite(vol) & (vol > 0), np.cbrt(3 * vol / (4 * np.pi)), deq / 2)
     zc = np.asarray(pack.position, float)[act, 2]
-    kind, hx, hy = _footprint(pack)
-    area = math.pi * hx * hx if kind == "cylinder" else 4 * hx * hy
+    area = inset_area(pack.container, 0.0)
     dz = d / 20
     z = np.arange(0.0, (zc + r).max() + (smoothing + 0.1) * d, dz)
     prof = np.zeros(len(z))

@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..container import half_extent
 from ..analysis.porosity import DEFAULT_MAX_BYTES, mean_diameter, top_surface
 from ..analysis.raster import Grid, check_memory, pack_solids, rasterize
 
@@ -99,10 +100,7 @@ def _resolution(pack, voxels_per_diameter, voxel_size) -> tuple[float, float, fl
 
 def _bounds(pack, solids, crop: str):
     c = pack.container
-    if c.kind == "cylinder":
-        hx = hy = c.size[0] / 2
-    else:
-        hx, hy = c.size[0] / 2, c.size[1] / 2
+    hx, hy = half_extent(c)
     if crop == "grains":
         z1 = float(solids.upper[:, 2].max()) if solids.n else c.size[2]
     elif crop == "top":

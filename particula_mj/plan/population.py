@@ -14,6 +14,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ..container import footprint_size, prism_volume
 from ..grains.distributions import moment, sample_diameters, split_counts
 from ..grains.grain import Grain
 from ..grains.metrics import grain_metrics
@@ -121,12 +122,10 @@ def auto_container(container: Container, solid_volume: float, d_max: float) -> C
         solid_volume: total grain volume, m^3.
         d_max: largest grain bounding diameter, m (sets the wall thickness).
     """
-    x, y, z = container.size
-    if container.kind == "cylinder":
-        y = x
+    (x, y), z = footprint_size(container), container.size[2]
     if container.auto_size:
         bulk = solid_volume / (1.0 - container.estimated_porosity)
-        base = math.pi * x * x / 4 * z if container.kind == "cylinder" else x * y * z
+        base = prism_volume(container, x, y, z)
         s = (bulk / ((1.0 - container.buffer) * base)) ** (1.0 / 3.0)
         x, y, z = x * s, y * s, z * s
     if min(x, y) < 2.0 * d_max:

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from ..container import lid_area, lid_geom
 from ..pack import ContainerGeometry
 from ..plan.population import Population
 from ..plan.presets import SolverOptions, damping_ratio
@@ -68,10 +69,7 @@ def scene_layout(pop: Population, drop_height: float, with_lid: bool) -> SceneLa
     width = max(c.size[0], c.size[1])
     park = (2.0 * width + 10 * d_max, 0.0, wall_height + 10 * d_max)
     gap = LID_GAP_FRACTION * min(c.size[0], c.size[1])
-    if c.kind == "cylinder":
-        area = math.pi * (c.size[0] / 2 - gap) ** 2
-    else:
-        area = (c.size[0] - 2 * gap) * (c.size[1] - 2 * gap)
+    area = lid_area(c, gap)
     thick = LID_THICKNESS_FRACTION * min(c.size[0], c.size[1])
     return SceneLayout(wall_height, park, 1.2 * d_max, area if with_lid else 0.0, thick,
                        wall_height + 2 * d_max)
@@ -197,11 +195,8 @@ def _add_lid(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, opts: 
     # floats with zero actuator force
     body.gravcomp = 1.0
     body.add_joint(name="lid", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1], damping=0.0)
-    if c.kind == "cylinder":
-        gtype, size = GEOM.mjGEOM_CYLINDER, [c.size[0] / 2 - gap, th / 2, 0]
-    else:
-        gtype, size = GEOM.mjGEOM_BOX, [c.size[0] / 2 - gap, c.size[1] / 2 - gap, th / 2]
-    g = body.add_geom(name="lid", type=gtype, size=size, friction=[c.friction, 0.005, 0.0001],
+    kind, size = lid_geom(c, gap, th)
+    g = body.add_geom(name="lid", type=_PRIMITIVE[kind], size=size, friction=[c.friction, 0.005, 0.0001],
                       condim=1 if c.friction == 0 else 3, solref=[opts.solref_timeconst, 1.0],
                       solimp=list(opts.solimp) + [0.5, 2.0], rgba=[0.8, 0.3, 0.2, 0.4])
     g.mass = lid_mass(lid, layout.lid_area, gravity)

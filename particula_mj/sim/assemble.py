@@ -17,6 +17,7 @@ import mujoco
 import numpy as np
 
 from .. import __version__
+from ..container import inside_container
 from ..errors import RunFailed
 from ..grains.metrics import grain_metrics
 from ..pack import LidState, Pack
@@ -26,7 +27,6 @@ from ..scene import builder
 from ..spec import PackSpec, dumps
 from . import compaction
 from .cpu import CEMENTED, REMOVED, Simulation
-from .deposit import inside_container
 
 
 def new_pack_scene(spec: PackSpec, pop: Population):

@@ -85,6 +85,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from .. import container
 from ..pack import LID_ID, LidState
 from ..scene import builder
 from ..spec import Lid, Shaking
@@ -368,8 +369,6 @@ def interior(sim: Simulation, shaker: Shaker | None = None):
 def escaped(sim: Simulation, shaker: Shaker | None = None) -> int:
     """Number of live grains whose centroid is outside the (moving) container's walls or
     above its walls' top."""
-    from .deposit import inside_container
-
     live = sim.live()
     if len(live) == 0:
         return 0
@@ -378,8 +377,7 @@ def escaped(sim: Simulation, shaker: Shaker | None = None) -> int:
         x, rot = shaker.container_pose(sim)
         pos = (pos - x) @ rot
     r = sim.pop.radius[live]
-    ok = inside_container(sim.pop.container, pos, r, tol=1e-6) & (pos[:, 2] <= sim.layout.wall_height)
-    return int((~ok).sum())
+    return int(container.escaped(sim.pop.container, pos, 1e-6, -0.5 * r - 1e-6, sim.layout.wall_height).sum())
 
 
 # -- shaking --------------------------------------------------------------------------------

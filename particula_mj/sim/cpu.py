@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from .. import container
 from ..errors import SimulationDiverged
 from ..pack import CONTAINER_ID, LID_ID, Contacts
 from ..scene import builder
@@ -213,12 +214,7 @@ class Simulation:
         p = self.qpos(live)[:, :3]
         c = self.pop.container
         t = c.wall_thickness
-        if c.kind == "cylinder":
-            out = np.hypot(p[:, 0], p[:, 1]) > c.size[0] / 2 + t
-        else:
-            out = (np.abs(p[:, 0]) > c.size[0] / 2 + t) | (np.abs(p[:, 1]) > c.size[1] / 2 + t)
-        out |= p[:, 2] < -t
-        return live[out]
+        return live[container.escaped(c, p, t, -t)]
 
     def check_health(self) -> None:
         """Raise SimulationDiverged naming the step and the grain on NaN/Inf, bad qacc, or a

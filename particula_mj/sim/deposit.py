@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from ..container import footprint_area, random_in_footprint
 from ..errors import ContainerFull
 from ..pack import ContainerGeometry
 
@@ -37,30 +38,6 @@ class Release:
     position: np.ndarray
     quaternion: np.ndarray
     velocity: np.ndarray
-
-
-def random_in_footprint(c: ContainerGeometry, margin: np.ndarray | float, rng: np.random.Generator,
-                        n: int) -> np.ndarray:
-    """(n, 2) uniform random x-y points at least ``margin`` inside the container's walls."""
-    margin = np.broadcast_to(np.asarray(margin, float), (n,))
-    if c.kind == "cylinder":
-        r = np.maximum(c.size[0] / 2 - margin, 0.0) * np.sqrt(rng.random(n))
-        a = 2 * math.pi * rng.random(n)
-        return np.stack([r * np.cos(a), r * np.sin(a)], axis=1)
-    hx = np.maximum(c.size[0] / 2 - margin, 0.0)
-    hy = np.maximum(c.size[1] / 2 - margin, 0.0)
-    return np.stack([(2 * rng.random(n) - 1) * hx, (2 * rng.random(n) - 1) * hy], axis=1)
-
-
-def inside_container(c: ContainerGeometry, pos: np.ndarray, radius: np.ndarray, tol: float = 0.0) -> np.ndarray:
-    """(k,) True where a grain's centroid lies within the container walls and above the floor
-    (``tol`` m of slack; ``radius`` is only used for the floor test at half a radius)."""
-    x, y, z = pos[:, 0], pos[:, 1], pos[:, 2]
-    if c.kind == "cylinder":
-        lateral = np.hypot(x, y) <= c.size[0] / 2 + tol
-    else:
-        lateral = (np.abs(x) <= c.size[0] / 2 + tol) & (np.abs(y) <= c.size[1] / 2 + tol)
-    return lateral & (z >= -0.5 * radius - tol)
 
 
 class Depositor:
@@ -92,7 +69,7 @@ class Depositor:
         self.v0 = math.sqrt(2 * gravity * 0.5 * d_mean)
         # without a rate, at most a quarter of the release plane is filled per tick
         grain_area = math.pi * (d_mean / 2) ** 2 + 1e-30
-        self.per_tick_cap = None if rate is not None else max(1, int(0.25 * _footprint(container) / grain_area))
+        self.per_tick_cap = None if rate is not None else max(1, int(0.25 * footprint_area(container) / grain_area))
 
     @property
     def done(self) -> bool:
@@ -148,10 +125,6 @@ class Depositor:
         vel = np.zeros((k, 3))
         vel[:, 2] = -self.v0
         return Release(np.array(out_i), np.array(out_p), quat, vel)
-
-
-def _footprint(c: ContainerGeometry) -> float:
-    return math.pi * c.size[0] ** 2 / 4 if c.kind == "cylinder" else c.size[0] * c.size[1]
 
 
 def pile_top(pos: np.ndarray, radius: np.ndarray, speed: np.ndarray, slow: float) -> float:

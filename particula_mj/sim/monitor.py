@@ -38,6 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import ConvexHull
 
+from ..container import half_extent, inset_area, share_inside, slab_share
 from ..pack import ContainerGeometry
 
 WALL_BAND = 2.0
@@ -92,23 +93,6 @@ def collision_volumes(shapes, shape_id: np.ndarray, scale: np.ndarray) -> np.nda
     return unit[np.asarray(shape_id)] * np.asarray(scale, float) ** 3
 
 
-def _share(t: np.ndarray) -> np.ndarray:
-    """Share of a unit sphere's volume below the plane x = t (t in radii)."""
-    t = np.clip(t, -1.0, 1.0)
-    return (2.0 + 3.0 * t - t ** 3) / 4.0
-
-
-def slab_share(centre: np.ndarray, radius: np.ndarray, low: float, high: float) -> np.ndarray:
-    """(k,) share of each sphere's volume between the planes ``low`` and ``high`` of one axis.
-
-    Args:
-        centre: (k,) sphere centres along the axis, m.
-        radius: (k,) radii, m.
-        low, high: slab bounds, m.
-    """
-    return _share((high - centre) / radius) - _share((low - centre) / radius)
-
-
 def top_surface(c: ContainerGeometry, pos: np.ndarray, radius: np.ndarray, d_mean: float) -> float:
     """Height of the pile's top surface (median of per-cell highest grain tops), m.
 
@@ -157,18 +141,11 @@ def interior_solid_fraction(c: ContainerGeometry, pos: np.ndarray, volume: np.nd
     w = min(wall_band * d, width / 4)
     z0 = min(wall_band * d, top / 4)
     z1 = max(top - top_band * d, z0 + 0.5 * (top - z0))
-    fz = slab_share(pos[:, 2], r, z0, z1)
-    if c.kind == "cylinder":
-        rad = c.size[0] / 2 - w
-        rho = np.hypot(pos[:, 0], pos[:, 1])
-        share = fz * _share((rad - rho) / r)
-        vol = math.pi * rad ** 2 * (z1 - z0)
-        lower, upper = (-rad, -rad, z0), (rad, rad, z1)
-    else:
-        hx, hy = c.size[0] / 2 - w, c.size[1] / 2 - w
-        share = fz * slab_share(pos[:, 0], r, -hx, hx) * slab_share(pos[:, 1], r, -hy, hy)
-        vol = 4 * hx * hy * (z1 - z0)
-        lower, upper = (-hx, -hy, z0), (hx, hy, z1)
+    share = share_inside(c, pos, r, w, slab_share(pos[:, 2], r, z0, z1))
+    vol = inset_area(c, w) * (z1 - z0)
+    hx, hy = half_extent(c)
+    hx, hy = hx - w, hy - w
+    lower, upper = (-hx, -hy, z0), (hx, hy, z1)
     solid = float((share * volume).sum())
     return Interior(solid / vol if vol > 0 else math.nan, top, tuple(map(float, lower)),
                     tuple(map(float, upper)), float(vol), int((share > 0).sum()))
@@ -187,5 +164,5 @@ def pack_interior(pack, wall_band: float = WALL_BAND, top_band: float = TOP_BAND
     return interior_solid_fraction(pack.container, pos, vol, wall_band, top_band, top)
 
 
-__all__ = ["Interior", "WALL_BAND", "TOP_BAND", "slab_share", "top_surface", "interior_solid_fraction",
+__all__ = ["Interior", "WALL_BAND", "TOP_BAND", "top_surface", "interior_solid_fraction",
            "pack_interior", "collision_volumes", "shape_collision_volume"]

@@ -242,13 +242,6 @@ class BatchPlan:
         return int(self.specs[0].seed) if random else None
 
 
-def _footprint(container, clearance: float) -> tuple[float, float]:
-    if container.kind == "cylinder":
-        h = container.size[0] / 2 / math.sqrt(2) - clearance
-        return h, h
-    return container.size[0] / 2 - clearance, container.size[1] / 2 - clearance
-
-
 def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> BatchPlan:
     """Build the scene of a batch of specs that differ only by seed and stage every world.
 
@@ -256,6 +249,7 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
         ValueError: a spec that does not batch (:func:`check_batchable`), specs that differ by
             more than the seed, or a pair of geoms ``impl`` cannot collide.
     """
+    from ...container import lattice_half_extent
     from ...scene import builder
     from ..cpu import Simulation
     from ...plan.population import plan_population
@@ -277,7 +271,7 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
     mjx_model.opt.enableflags &= ~int(mujoco.mjtEnableBit.mjENBL_SLEEP)
     check_mjx_compatible(mjx_model, impl)
     d_max = float(2 * pop.radius.max())
-    half = _footprint(pop.container, WALL_CLEARANCE * d_max)
+    half = lattice_half_extent(pop.container, WALL_CLEARANCE * d_max)
     drop = opts.drop_height * float(pop.diameter.mean())
     lay = grain_layout(mjx_model)
     spacing = STAGING_SPACING if spacing is None else spacing
