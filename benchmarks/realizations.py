@@ -403,7 +403,8 @@ def compare_check(result: Path, realizations: int, grains: int, wall_band: float
     """Host: packs and summaries from the device's final qpos, versus backend 'cpu' packs of
     the same specs; mean, std and 95% CI of the porosities of each backend."""
     from particula_mj.sim.mjx import pour as mp_
-    from particula_mj.sim.batch import METRICS, SweepTable, realization_specs, run_specs, summarize
+    from particula_mj.analysis.summary import summarize
+    from particula_mj.sim.batch import METRICS, SweepTable, realization_specs, run_specs
     specs = realization_specs(check_spec(grains), realizations)
     z = np.load(result)
     plan = mp_.plan_batch(specs, "warp")

@@ -167,7 +167,10 @@ def _write_mesh(grain, path: Path) -> None:
     import trimesh
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    trimesh.Trimesh(vertices=grain.vertices, faces=grain.faces, process=False).export(str(path))
+    from .io._atomic import atomic_path
+
+    with atomic_path(path) as tmp:
+        trimesh.Trimesh(vertices=grain.vertices, faces=grain.faces, process=False).export(str(tmp))
 
 
 def _grain_record(grain, metrics, seed: int, path: Path | None) -> dict:
@@ -262,7 +265,7 @@ def _add_sweep_parser(sub) -> None:
 
 
 def _add_render_parser(sub) -> None:
-    from .render import add_render_parser
+    from .render.cli import add_render_parser
 
     add_render_parser(sub)
 

@@ -32,7 +32,7 @@ def load_any_spec(path: str | None) -> tuple[PackSpec, list[str]]:
     if not p.is_file():
         raise SpecError("SPEC", path, "file not found (give a .toml spec or a Particula Parameters .txt file)")
     if p.suffix.lower() in PARTICULA_SUFFIXES:
-        from .particula_compat import read_parameters
+        from .io.particula.parameters import read_parameters
 
         spec, notes = read_parameters(p, with_notes=True)
         return spec, notes
@@ -105,7 +105,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     pack = build_pack(spec, progress=not quiet)
     pack.save(out)
     if args.results_dat:
-        from .io.particula import write_results_dat
+        from .io.particula.results import write_results_dat
 
         write_results_dat(pack, args.results_dat)
     if not args.quiet:
@@ -116,7 +116,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 def cmd_convert(args: argparse.Namespace) -> int:
     """Particula Parameters.txt -> TOML spec."""
-    from .particula_compat import convert
+    from .io.particula.parameters import convert
 
     if not Path(args.parameters).is_file():
         raise SpecError("PARAMETERS", args.parameters, "file not found")
@@ -171,7 +171,7 @@ def cmd_export(args: argparse.Namespace) -> int:
         written = export_voxels(pack, out, voxels_per_diameter=args.voxels_per_diameter, voxel_size=args.voxel_size,
                                 labels=args.labels)
     elif args.what == "results-dat":
-        from .io.particula import write_results_dat
+        from .io.particula.results import write_results_dat
 
         written = write_results_dat(pack, out)
     else:  # pragma: no cover - argparse restricts choices

@@ -628,7 +628,9 @@ def loads(text: str, base_dir: Path | str | None = None) -> PackSpec:
 
 def dump(spec: PackSpec, path: str | Path) -> None:
     """Write a TOML spec file."""
-    Path(path).write_text(dumps(spec))
+    from .io._atomic import write_text
+
+    write_text(path, dumps(spec))
 
 
 __all__ = [

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from particula_mj import spec as S
-from particula_mj.particula_compat import MAPPING, convert, mapping_markdown, read_parameters
+from particula_mj.io.particula import MAPPING, convert, mapping_markdown, read_parameters
 from particula_mj.spec import SpecError
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "shared" / "particula-examples"

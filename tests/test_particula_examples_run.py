@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from particula_mj.grains.distributions import split_counts
-from particula_mj.particula_compat import read_parameters
+from particula_mj.io.particula import read_parameters
 from particula_mj.container import inside_container
 from particula_mj.sim.protocol import build_pack
 

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
+from particula_mj.io import _atomic
 from particula_mj.io import particula as R
 from particula_mj.pack import ContainerGeometry, Contacts, Pack
 from particula_mj.spec import PackSpec
@@ -84,17 +85,17 @@ def test_atomic_write_keeps_old_file_on_failure(tmp_path, monkeypatch):
     pack = _pack()
     target = tmp_path / "Results.dat"
     target.write_text("old contents\n")
-    real_replace = R.os.replace
+    real_replace = _atomic.os.replace
 
     def boom(*args, **kwargs):
         raise KeyboardInterrupt("interrupted")
 
-    monkeypatch.setattr(R.os, "replace", boom)
+    monkeypatch.setattr(_atomic.os, "replace", boom)
     with pytest.raises(KeyboardInterrupt):
         R.write_results_dat(pack, target)
     assert target.read_text() == "old contents\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["Results.dat"]  # no temporary left behind
-    monkeypatch.setattr(R.os, "replace", real_replace)
+    monkeypatch.setattr(_atomic.os, "replace", real_replace)
     R.write_results_dat(pack, target)
     assert target.read_text().startswith("Name ")
 
@@ -102,17 +103,17 @@ def test_atomic_write_keeps_old_file_on_failure(tmp_path, monkeypatch):
 def test_interrupted_while_writing_leaves_no_file(tmp_path, monkeypatch):
     pack = _pack()
     calls = {"n": 0}
-    real_fsync = R.os.fsync
+    real_fsync = _atomic.os.fsync
 
     def fail(fd):
         calls["n"] += 1
         raise OSError("disk full")
 
-    monkeypatch.setattr(R.os, "fsync", fail)
+    monkeypatch.setattr(_atomic.os, "fsync", fail)
     with pytest.raises(OSError):
         R.write_results_dat(pack, tmp_path / "Results.dat")
     assert calls["n"] == 1 and list(tmp_path.iterdir()) == []
-    monkeypatch.setattr(R.os, "fsync", real_fsync)
+    monkeypatch.setattr(_atomic.os, "fsync", real_fsync)
 
 
 def test_bad_pack_is_refused(tmp_path):

@@ -18,14 +18,13 @@ Layout (format ``particula_mj.pack`` version 1)::
     /lid              attrs height [m], force [N], target_force [N], area [m^2] (when present)
     /analysis         attrs results (JSON) when analysis results were stored
 
-The file is written to ``<path>.part`` and renamed when complete, so an interrupted write
-never leaves a file that looks complete.
+The file is written to a temporary file beside ``path`` and renamed when complete
+(:mod:`._atomic`), so an interrupted write never leaves a file that looks complete.
 """
 
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 from types import MappingProxyType
 
@@ -35,6 +34,7 @@ import numpy as np
 from ..grains.grain import ConvexPart, Grain
 from ..pack import Contacts, ContainerGeometry, LidState, Pack
 from ..spec import loads
+from ._atomic import atomic_path
 
 FORMAT = "particula_mj.pack"
 FORMAT_VERSION = 1
@@ -64,8 +64,7 @@ def to_json(obj) -> str:
 def save_pack(pack: Pack, path: str | Path) -> Path:
     """Write ``pack`` to ``path`` (atomically). Returns the path."""
     path = Path(path)
-    tmp = path.with_name(path.name + ".part")
-    try:
+    with atomic_path(path) as tmp:
         with h5py.File(tmp, "w") as f:
             f.attrs["format"] = FORMAT
             f.attrs["format_version"] = FORMAT_VERSION
@@ -105,10 +104,6 @@ def save_pack(pack: Pack, path: str | Path) -> Path:
                     lid.attrs[name] = getattr(pack.lid, name)
             if pack.analysis:
                 f.create_group("analysis").attrs["results"] = to_json(pack.analysis)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
     return path
 
 
@@ -120,7 +115,7 @@ def _spec_toml(pack: Pack) -> str:
 
 def store_analysis(path: str | Path, results: dict) -> None:
     """Add (or replace) analysis results in an existing pack file."""
-    with h5py.File(path, "a") as f:
+    with atomic_path(path, keep=True) as tmp, h5py.File(tmp, "a") as f:
         if "analysis" in f:
             del f["analysis"]
         f.create_group("analysis").attrs["results"] = to_json(results)

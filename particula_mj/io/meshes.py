@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ._atomic import atomic_path
+
 MESH_FORMATS = ("stl", "ply", "obj")
 
 
@@ -122,7 +124,8 @@ def export_meshes(pack, path: str | Path, per_grain: bool = False, fmt: str | No
         mesh = trimesh.Trimesh(v, faces, process=False)
         if f == "ply":
             mesh.face_attributes["grain"] = owner.astype(np.int32)
-        mesh.export(path, file_type=f)
+        with atomic_path(path) as tmp:
+            mesh.export(tmp, file_type=f)
         return [path]
     grains = np.arange(pack.n) if include_inactive else np.flatnonzero(np.asarray(pack.active, bool))
     width = max(5, len(str(pack.n - 1)))
@@ -132,7 +135,8 @@ def export_meshes(pack, path: str | Path, per_grain: bool = False, fmt: str | No
     for i in grains:
         v, faces, _ = _assemble(pack, pieces, rot, np.array([i]))
         out = path.with_name(f"{path.stem}_{int(i):0{width}d}.{f}")
-        trimesh.Trimesh(v, faces, process=False).export(out, file_type=f)
+        with atomic_path(out) as tmp:
+            trimesh.Trimesh(v, faces, process=False).export(tmp, file_type=f)
         written.append(out)
     return written
 

@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from ..container import half_extent
+from ._atomic import atomic_path, write_text
 from ..analysis.porosity import DEFAULT_MAX_BYTES, mean_diameter, top_surface
 from ..analysis.raster import Grid, check_memory, pack_solids, rasterize
 
@@ -222,7 +223,7 @@ def save_voxels(image: VoxelImage, path: str | Path, fmt: str | None = None, dat
     if fmt == "hdf5":
         import h5py
 
-        with h5py.File(path, "a") as f:
+        with atomic_path(path, keep=True) as tmp, h5py.File(tmp, "a") as f:
             if dataset in f:
                 del f[dataset]
             g = f.create_group(dataset)
@@ -235,11 +236,13 @@ def save_voxels(image: VoxelImage, path: str | Path, fmt: str | None = None, dat
         return [path]
     files = {"pore": path.name}
     if fmt == "npy":
-        np.save(path, image.pore)
+        with atomic_path(path) as tmp, open(tmp, "wb") as fh:
+            np.save(fh, image.pore)
         written.append(path)
         if image.labels is not None:
             lp = _sibling(path, "_labels")
-            np.save(lp, image.labels)
+            with atomic_path(lp) as tmp, open(tmp, "wb") as fh:
+                np.save(fh, image.labels)
             written.append(lp)
             files["labels"] = lp.name
         axes = "XYZ"
@@ -248,18 +251,20 @@ def save_voxels(image: VoxelImage, path: str | Path, fmt: str | None = None, dat
             import tifffile
         except ImportError as exc:  # optional dependency
             raise ImportError("writing TIFF stacks needs tifffile (pip install tifffile)") from exc
-        tifffile.imwrite(path, np.ascontiguousarray(image.pore.transpose(2, 1, 0)).astype(np.uint8),
-                         photometric="minisblack", metadata={"axes": "ZYX"})
+        with atomic_path(path) as tmp:
+            tifffile.imwrite(tmp, np.ascontiguousarray(image.pore.transpose(2, 1, 0)).astype(np.uint8),
+                             photometric="minisblack", metadata={"axes": "ZYX"})
         written.append(path)
         if image.labels is not None:
             lp = _sibling(path, "_labels")
-            tifffile.imwrite(lp, np.ascontiguousarray(image.labels.transpose(2, 1, 0)),
-                             photometric="minisblack", metadata={"axes": "ZYX"})
+            with atomic_path(lp) as tmp:
+                tifffile.imwrite(tmp, np.ascontiguousarray(image.labels.transpose(2, 1, 0)),
+                                 photometric="minisblack", metadata={"axes": "ZYX"})
             written.append(lp)
             files["labels"] = lp.name
         axes = "ZYX"
     side = _sibling(path, "", ".json")
-    side.write_text(json.dumps({**meta, "axes": axes, "files": files}, indent=2))
+    write_text(side, json.dumps({**meta, "axes": axes, "files": files}, indent=2))
     written.append(side)
     return written
 

@@ -12,8 +12,8 @@ Backends:
   default, or any scheduler address), gathered into the same table;
 * ``mjx``: see :mod:`particula_mj.sim.mjx` (GPU batches of one model structure).
 
-Each realization returns a :class:`Summary` (small, picklable); packs can be written to a
-folder on the side.
+Each realization returns a :class:`~particula_mj.analysis.summary.Summary` (small,
+picklable); packs can be written to a folder on the side.
 """
 
 from __future__ import annotations
@@ -21,67 +21,22 @@ from __future__ import annotations
 import math
 import os
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
 
+from ..analysis.summary import Summary, summarize
 from ..spec import PackSpec, SpecError
 
 BACKENDS = ("cpu", "dask", "mjx")
 METRICS = ("porosity_bulk", "porosity_interior", "coordination_mean", "max_penetration_over_d", "wall_time")
 
 
-@dataclass(frozen=True)
-class Summary:
-    """The figures of one pack that sweeps aggregate.
-
-    Attributes:
-        seed: the realization's seed.
-        n_grains: grains in the pack.
-        porosity_bulk: whole container up to the top surface (mesh estimate).
-        porosity_interior: interior region (NaN when the pack is too small for the band).
-        coordination_mean: mean coordination number of interior grains.
-        max_penetration_over_d: deepest contact / smallest diameter.
-        wall_time: s to build the pack.
-        path: where the pack was written, or ''.
-    """
-
-    seed: int
-    n_grains: int
-    porosity_bulk: float
-    porosity_interior: float
-    coordination_mean: float
-    max_penetration_over_d: float
-    wall_time: float
-    path: str = ""
-
-
 def realization_seed(seed: int, k: int) -> int:
     """Seed of realization ``k`` of a spec seeded ``seed``."""
     return int(np.random.SeedSequence([seed, k]).generate_state(1, dtype=np.uint32)[0])
-
-
-def summarize(pack, wall_time: float, wall_band: float = 4.0, path: str = "") -> Summary:
-    """Porosity (bulk, interior), coordination and penetration of one pack.
-
-    ``wall_band`` (mean diameters) bounds the interior porosity region; coordination counts
-    grains farther than min(wall_band, 1) diameters from walls and top. NaN where the pack is
-    too small to have such an interior."""
-    from ..analysis.contacts import coordination
-    from ..analysis.porosity import container_region, interior_region, mesh_porosity, top_surface
-
-    top = top_surface(pack)
-    bulk = mesh_porosity(pack, container_region(pack, top)).porosity
-    try:
-        interior = mesh_porosity(pack, interior_region(pack, wall_band, top)).porosity
-    except ValueError:
-        interior = math.nan
-    coord = coordination(pack, exclude_band=min(wall_band, 1.0), top=top)["mean"]
-    pen = pack.provenance.get("max_penetration", math.nan) / float(pack.scale.min())
-    return Summary(int(pack.spec.seed), int(pack.n), float(bulk), float(interior), float(coord), float(pen),
-                   float(wall_time), path)
 
 
 def build_one(spec: PackSpec, out_dir: str | None = None, wall_band: float = 4.0) -> Summary:
@@ -212,11 +167,11 @@ class SweepTable:
         """Write to HDF5 atomically (datasets per metric, (v, r); attrs parameter, values)."""
         import h5py
 
+        from ..io._atomic import atomic_path
         from ..io.hdf5 import to_json
 
         path = Path(path)
-        tmp = path.with_name(path.name + ".part")
-        try:
+        with atomic_path(path) as tmp:
             with h5py.File(tmp, "w") as f:
                 f.attrs["format"] = "particula_mj.sweep"
                 f.attrs["parameter"] = self.parameter
@@ -227,10 +182,6 @@ class SweepTable:
                     f.create_dataset(f"raw/{m}", data=x)
                     for k, v in self.stats(m).items():
                         f.create_dataset(f"stats/{m}/{k}", data=v)
-            os.replace(tmp, path)
-        except BaseException:
-            tmp.unlink(missing_ok=True)
-            raise
         return path
 
     @staticmethod
@@ -277,8 +228,3 @@ def _toml(v) -> str:
     if isinstance(v, str):
         return f'"{v}"'
     return repr(v)
-
-
-def summaries_table(rows: list[Summary]) -> dict[str, list]:
-    """Column-wise view of summaries."""
-    return {k: [getattr(r, k) for r in rows] for k in asdict(rows[0])} if rows else {}

@@ -15,7 +15,7 @@ only by their seed (the realizations of one spec) become one MJX batch, one worl
    passed (an error, as on the CPU);
 4. host: one CPU ``mj_forward`` per world with the final state gives the contacts (float64),
    and the pack is assembled and checked exactly as the CPU pour's (``assemble_pack`` /
-   ``check_pack``) and summarised with ``batch.summarize``.
+   ``check_pack``) and summarised with ``analysis.summary.summarize``.
 
 What does not batch is refused with a ValueError before anything runs: populations that
 differ in structure between realizations (non-constant size distributions, random shapes),
@@ -327,7 +327,7 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
         budget: impl='warp' budgets (default :func:`~.backend.warp_budget`).
 
     Returns:
-        One :class:`~.batch.Summary` per spec.
+        One :class:`~particula_mj.analysis.summary.Summary` per spec.
 
     Raises:
         ValueError: a spec that does not batch (the message says why and suggests 'cpu').
@@ -335,7 +335,7 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
     """
     from pathlib import Path
 
-    from ..batch import summarize
+    from ...analysis.summary import summarize
 
     impl = impl or _default_impl()
     if impl not in IMPLS:

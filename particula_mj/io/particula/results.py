@@ -28,14 +28,13 @@ EquivalentDiameter`` for other readers.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from ..pack import Pack
+from ...pack import Pack
+from .._atomic import write_text
 
 COLUMNS = ("Name", "PositionX", "PositionY", "PositionZ", "RotationEu1", "RotationEu2", "RotationEu3",
            "ScaleX", "ScaleY", "ScaleZ", "Mass", "Density", "Volume", "SurfaceArea")
@@ -161,7 +160,7 @@ def write_results_dat(pack: Pack, path: str | Path, *, length_unit: float = 1.0,
         pack: the pack.
         path: the file to write (conventionally ``Results.dat``).
         length_unit: metres per written length unit (1: metres; 0.01: Particula units at
-            the default 1 cm scale of :mod:`particula_mj.particula_compat`).
+            the default 1 cm scale of :mod:`.parameters`).
         extended: append :data:`EXTENDED_COLUMNS` (breaks Particula's MATLAB reader).
 
     Returns:
@@ -172,19 +171,8 @@ def write_results_dat(pack: Pack, path: str | Path, *, length_unit: float = 1.0,
     folder = path.resolve().parent
     if not folder.is_dir():
         raise ValueError(f"path = {str(path)!r}: folder {str(folder)!r} does not exist")
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="ascii", newline="\n") as fh:
-            fh.write(" ".join(header) + "\n")
-            for row in rows:
-                fh.write(" ".join(row) + "\n")
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    text = "".join(" ".join(line) + "\n" for line in [header, *rows])
+    return write_text(path, text, encoding="ascii")
 
 
 def read_results_dat(path: str | Path) -> dict[str, np.ndarray]:
