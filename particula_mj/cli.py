@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import tomllib
 from dataclasses import fields
@@ -234,41 +235,22 @@ def _cmd_grain(args) -> int:
 
 # -- framework -----------------------------------------------------------------------------
 
-def _add_run_parser(sub) -> None:
-    from .commands import add_run_parser
+def _lazy_parser(name: str, module: str) -> Callable:
+    """``_add_<name>_parser``: imports ``module`` (relative to this package) only when the
+    parser is built, then calls its ``add_<name>_parser``."""
 
-    add_run_parser(sub)
+    def add(sub) -> None:
+        from importlib import import_module
 
+        getattr(import_module(module, __package__), f"add_{name}_parser")(sub)
 
-def _add_convert_parser(sub) -> None:
-    from .commands import add_convert_parser
-
-    add_convert_parser(sub)
-
-
-def _add_analyze_parser(sub) -> None:
-    from .commands import add_analyze_parser
-
-    add_analyze_parser(sub)
+    add.__name__ = f"_add_{name}_parser"
+    return add
 
 
-def _add_export_parser(sub) -> None:
-    from .commands import add_export_parser
-
-    add_export_parser(sub)
-
-
-def _add_sweep_parser(sub) -> None:
-    from .commands import add_sweep_parser
-
-    add_sweep_parser(sub)
-
-
-def _add_render_parser(sub) -> None:
-    from .render.cli import add_render_parser
-
-    add_render_parser(sub)
-
+_add_run_parser, _add_convert_parser, _add_analyze_parser, _add_export_parser, _add_sweep_parser = (
+    _lazy_parser(name, ".commands") for name in ("run", "convert", "analyze", "export", "sweep"))
+_add_render_parser = _lazy_parser("render", ".render.cli")
 
 _SUBCOMMANDS: list[Callable] = [_add_run_parser, _add_convert_parser, _add_analyze_parser, _add_export_parser,
                                 _add_sweep_parser, _add_grain_parser, _add_render_parser]
@@ -293,6 +275,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the console script; returns the exit code (0 ok, 1 failed run, 2 bad input)."""
+    # MuJoCo Warp allocates CUDA memory of its own beside XLA's: JAX must not take 75 % of the
+    # GPU at its start (sweep --backend mjx; see docs/mjx.md). Only this entry point sets it.
+    os.environ.setdefault("XLA_PYTHON_CLIENT_PREALLOCATE", "false")
     parser = build_parser()
     try:
         args = parser.parse_args(argv)

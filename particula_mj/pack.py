@@ -157,12 +157,6 @@ class Pack:
         q = self.quaternion
         return Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_matrix()
 
-    def grain_vertices(self, i: int) -> np.ndarray:
-        """(v, 3) world-frame surface vertices of grain ``i``, m."""
-        shape = self.shapes[self.shape_id[i]]
-        rot = _rotation(self.quaternion[i])
-        return (self.scale[i] * shape.vertices) @ rot.T + self.position[i]
-
     def grain(self, i: int) -> Grain:
         """Grain ``i``'s shape at its size (grain frame)."""
         return self.shapes[self.shape_id[i]].scaled(self.scale[i])

@@ -39,11 +39,6 @@ def _nonnegative(name: str, value: float) -> None:
              "must be a finite number >= 0")
 
 
-def _fraction(name: str, value: float, low_open: bool = False) -> None:
-    ok = isinstance(value, (int, float)) and (0 < value <= 1 if low_open else 0 <= value <= 1)
-    _require(name, value, ok, "must be in (0, 1]" if low_open else "must be in [0, 1]")
-
-
 def _choice(name: str, value: Any, options: tuple[str, ...]) -> None:
     _require(name, value, value in options, "must be one of " + ", ".join(repr(o) for o in options))
 
@@ -415,8 +410,8 @@ class SolverSettings:
         if self.solimp is not None:
             _require("solimp", self.solimp, len(self.solimp) == 3 and 0 < self.solimp[0] <= self.solimp[1] < 1
                      and self.solimp[2] > 0, "must be (dmin, dmax, width) with 0 < dmin <= dmax < 1, width > 0")
-        _positive("sleep_tolerance", self.sleep_tolerance, allow_none=True)
-        _positive("settle_speed", self.settle_speed, allow_none=True)
+        for name in ("sleep_tolerance", "settle_speed"):
+            _positive(name, getattr(self, name), allow_none=True)
         _positive("max_layer_time", self.max_layer_time)
         _positive("deposition_rate", self.deposition_rate, allow_none=True)
         _positive("drop_height", self.drop_height)

@@ -149,11 +149,6 @@ class PackSolids:
         """(n,) bool, grains that are exact spheres."""
         return np.isfinite(self.radius)
 
-    def world_support(self, g: int) -> np.ndarray:
-        """(v, 3) world-frame support points of row ``g``, m."""
-        s = self.shapes[self.shape_id[g]]
-        return (self.scale[g] * s.support) @ self.rotation[g].T + self.position[g]
-
     def world_parts(self, g: int) -> list[np.ndarray]:
         """World-frame hull vertices of each convex part of row ``g`` (curved primitives:
         their sampled surface), m."""
@@ -270,13 +265,6 @@ def check_memory(grid: Grid, bytes_per_voxel: float, max_bytes: float, what: str
             f"{what} at {res}voxel size {grid.voxel_size:.4g} m ({nx} x {ny} x {nz} voxels) needs "
             f"{need / 2**20:.1f} MiB, more than the memory cap max_bytes = {max_bytes / 2**20:.1f} MiB; "
             "lower the resolution, crop the region, or raise max_bytes")
-
-
-def _index_range(lo: float, hi: float, origin: float, h: float, n: int) -> tuple[int, int]:
-    """Voxel indices [i0, i1) whose centres lie in [lo, hi]."""
-    i0 = max(int(np.ceil((lo - origin) / h - 0.5)), 0)
-    i1 = min(int(np.floor((hi - origin) / h - 0.5)) + 1, n)
-    return i0, i1
 
 
 def _quadratic_interval(a, b, c):

@@ -19,6 +19,7 @@ All arrays of a returned grain are read-only, so grains can be cached and shared
 from __future__ import annotations
 
 import hashlib
+from collections import OrderedDict
 import math
 from dataclasses import replace
 from importlib import resources
@@ -346,7 +347,9 @@ def deformed_cube(amplitude: float = 0.3, frequency: float = 1.0, octaves: int =
 
 # -- user meshes -----------------------------------------------------------------------------
 
-_MESH_CACHE: dict[tuple, Grain] = {}
+MESH_CACHE_SIZE = 32
+"""Decompositions of user meshes kept in memory (least recently used dropped first)."""
+_MESH_CACHE: "OrderedDict[tuple, Grain]" = OrderedDict()
 
 
 def example_mesh_path(name: str = "shell.obj") -> Path:
@@ -405,7 +408,8 @@ def mesh_grain(path: str | Path, max_hull_vertices: int = 32,
     CoACD into convex parts that move as one rigid body. Every part is capped to
     ``max_hull_vertices``. The full-resolution mesh is the file's mesh, moved so that its
     solid centroid is the origin (for a shell the centroid may lie in the cavity).
-    Decompositions are cached in memory per file content and settings.
+    Decompositions are cached in memory per file content and settings (the last
+    :data:`MESH_CACHE_SIZE`).
 
     Args:
         path: the mesh file.
@@ -432,6 +436,7 @@ def mesh_grain(path: str | Path, max_hull_vertices: int = 32,
     digest = hashlib.sha1(path.read_bytes()).hexdigest()
     key = (digest, path.suffix.lower(), hv, tuple(sorted(options.items())))
     if use_cache and key in _MESH_CACHE:
+        _MESH_CACHE.move_to_end(key)
         return _MESH_CACHE[key]
 
     v, f = _load_mesh(path)
@@ -445,6 +450,8 @@ def mesh_grain(path: str | Path, max_hull_vertices: int = 32,
                    {"mesh_path": str(path), "convex": bool(convex), "coacd": dict(options) if not convex else None})
     if use_cache:
         _MESH_CACHE[key] = grain
+        while len(_MESH_CACHE) > MESH_CACHE_SIZE:
+            _MESH_CACHE.popitem(last=False)
     return grain
 
 

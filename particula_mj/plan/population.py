@@ -10,7 +10,7 @@ layer, so later stages never reorder grains.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -68,11 +68,6 @@ class Population:
     def radius(self) -> np.ndarray:
         """(n,) bounding radii, m."""
         return self.shape_radius[self.shape_id] * self.diameter
-
-    def layer_slice(self, k: int) -> slice:
-        """Index range of layer ``k`` (grains are stored in release order)."""
-        idx = np.flatnonzero(self.layer == k)
-        return slice(int(idx[0]), int(idx[-1]) + 1) if len(idx) else slice(0, 0)
 
 
 def _unit_shapes(group: GrainGroup, count: int, rng: np.random.Generator) -> list[Grain]:
@@ -203,8 +198,3 @@ def plan_population(spec: PackSpec, rng: np.random.Generator | None = None) -> P
     container = auto_container(spec.container, solid, d_max)
     return Population(tuple(shapes), shape_volume, shape_radius, container=container,
                       group_names=tuple(names), **arr)
-
-
-def with_container(pop: Population, container: ContainerGeometry) -> Population:
-    """Return ``pop`` with another container (e.g. a test fixing the size)."""
-    return replace(pop, container=container)

@@ -191,7 +191,6 @@ class Shaker:
     max_tracking: float = 0.0
     _act: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
     _qadr: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
-    _vadr: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
 
     # -- construction ---------------------------------------------------------------------
     @classmethod
@@ -250,7 +249,6 @@ class Shaker:
         m = sim.model
         self._act = np.array([m.actuator(f"act_{j}").id for j in self.joints])
         self._qadr = np.array([m.jnt_qposadr[m.joint(j).id] for j in self.joints])
-        self._vadr = np.array([m.jnt_dofadr[m.joint(j).id] for j in self.joints])
 
     # -- targets --------------------------------------------------------------------------
     def random_target(self) -> np.ndarray:
@@ -349,6 +347,7 @@ def _grains_in_container_frame(sim: Simulation, shaker: Shaker | None) -> tuple[
 
 
 _VOLUMES: "weakref.WeakKeyDictionary[Population, np.ndarray]" = weakref.WeakKeyDictionary()
+"""Collided volumes per population; weak keys: an entry lives only as long as its population."""
 
 
 def _collided_volumes(pop: Population) -> np.ndarray:

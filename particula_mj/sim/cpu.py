@@ -9,7 +9,7 @@ protocol above it only speaks of grains, not of qpos addresses.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
@@ -28,15 +28,10 @@ _WARNINGS = ("mjWARN_INERTIA", "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL",
 
 @dataclass
 class StepTimer:
-    """Wall time inside MuJoCo versus total, s."""
+    """Steps taken and wall time spent inside MuJoCo, s."""
 
     mujoco_s: float = 0.0
     steps: int = 0
-    started: float = field(default_factory=time.perf_counter)
-
-    @property
-    def total_s(self) -> float:
-        return time.perf_counter() - self.started
 
 
 class Simulation:
@@ -95,7 +90,6 @@ class Simulation:
         lid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "lid")
         if lid >= 0:
             self.body_to_grain[lid] = LID_ID
-        self.lid_body = lid
         self._qidx = (self.qadr[:, None] + np.arange(7)[None, :])
         self._vidx = (self.vadr[:, None] + np.arange(6)[None, :])
 

@@ -1,21 +1,21 @@
 """MJX: many realizations of one model stepped together on a GPU (or the CPU).
 
-* :mod:`.backend`: what MJX can simulate (geom pairs, impl='jax' memory, MuJoCo Warp
-  budgets) and :class:`~.backend.MjxBatch`, the batched stepper;
+* :mod:`.checks`: what MJX can simulate (geom pairs, impl='jax' memory);
+* :mod:`.backend`: MuJoCo Warp budgets and :class:`~.backend.MjxBatch`, the batched stepper;
 * :mod:`.staging`: grains staged on a lattice above the container and released on a schedule;
 * :mod:`.pour`: PackSpecs -> packs (``backend='mjx'`` of :mod:`particula_mj.sim.batch`);
 * :mod:`.toy`: a tiny sphere/mesh box scene for tests and benchmarks.
 
-The names below are loaded on first use; ``backend``, ``staging`` and ``toy`` need only numpy,
-mujoco and jax.
+The names below are loaded on first use; every module but ``pour``'s host side needs only
+numpy, mujoco and jax.
 """
 
 from ..._lazy import lazy_exports
 
 _EXPORTS = {
     **dict.fromkeys(("IMPLS", "JAX_JACOBIAN_COPIES", "candidate_pairs", "check_mjx_compatible", "JaxFootprint",
-                     "estimate_jax_footprint", "device_memory_bytes", "check_jax_fits", "WarpBudget", "warp_budget",
-                     "BatchResult", "MjxBatch"), ".backend"),
+                     "estimate_jax_footprint", "device_memory_bytes", "check_jax_fits"), ".checks"),
+    **dict.fromkeys(("WarpBudget", "warp_budget", "BatchResult", "MjxBatch"), ".backend"),
     **dict.fromkeys(("GrainLayout", "grain_layout", "ReleaseSchedule", "world_rngs", "StagedPour", "stage_pour",
                      "grain_poses"), ".staging"),
     **dict.fromkeys(("BudgetOverflow", "SimulationDiverged"), "...errors"),

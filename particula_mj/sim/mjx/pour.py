@@ -6,7 +6,7 @@ only by their seed (the realizations of one spec) become one MJX batch, one worl
 1. host, CPU builder: the population (``plan_population``) and the MuJoCo scene
    (``scene_layout`` / ``new_scene`` / ``add_grains``) of the group's first spec, every grain
    added and marked released (collisions and gravity on, no parking);
-2. host: :func:`~.backend.check_mjx_compatible`, and each world staged with
+2. host: :func:`~.checks.check_mjx_compatible`, and each world staged with
    :func:`~.staging.stage_pour` from its own spec's seed (so a world's pack depends on its
    spec, not on the batch it ran in);
 3. device: :func:`pour_until_rest` steps the batch until every world is at rest (fastest
@@ -37,7 +37,8 @@ import mujoco
 import numpy as np
 
 from ...errors import LayerNotSettled
-from .backend import IMPLS, MjxBatch, WarpBudget, check_mjx_compatible
+from .backend import MjxBatch, WarpBudget
+from .checks import IMPLS, check_mjx_compatible
 from .staging import ReleaseSchedule, StagedPour, grain_layout, stage_pour
 
 REST_CHUNKS = 2
