@@ -31,7 +31,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field, replace
-from typing import Any, Sequence
+from typing import TYPE_CHECKING, Any, Sequence
 
 import mujoco
 import numpy as np
@@ -40,6 +40,9 @@ from ...errors import LayerNotSettled
 from .backend import MjxBatch, WarpBudget
 from .checks import IMPLS, check_mjx_compatible
 from .staging import ReleaseSchedule, StagedPour, grain_layout, stage_pour
+
+if TYPE_CHECKING:  # host side only: the CPU simulation loads the rest of the package
+    from ..cpu import Simulation
 
 REST_CHUNKS = 2
 """Consecutive chunk ends with every world's fastest grain below the settle speed = at rest."""
@@ -225,7 +228,7 @@ class BatchPlan:
     opts: Any
     layout: Any
     mjspec: mujoco.MjSpec
-    sim: Any
+    sim: "Simulation"
     mjx_model: mujoco.MjModel
     staged: StagedPour
 
