@@ -1,4 +1,4 @@
-"""Shape metrics against exact and published values (../shared/REFERENCE.md)."""
+"""Shape metrics against exact and published values (docs/references.md)."""
 
 import dataclasses
 import json
@@ -11,6 +11,7 @@ import trimesh
 from particula_mj.grains import metrics, shapes
 from particula_mj.grains.grain import Grain
 from particula_mj.grains.hull import convex_hull
+from particula_mj.spec import GrainShape
 
 
 def _mesh_sphericity(g):
@@ -31,7 +32,7 @@ def test_sphere_volume_and_area_converge():
     assert np.all(np.diff(np.abs(vol_err)) < 0) and np.all(np.diff(np.abs(area_err)) < 0)
     # each subdivision cuts the error ~4x (second order in the edge length)
     assert np.all(np.array(vol_err[1:]) / np.array(vol_err[:-1]) < 0.3)
-    # REFERENCE.md: -3.4 % / -0.86 % / -0.22 % for 320 / 1280 / 5120 faces (levels 2, 3, 4)
+    # docs/references.md: -3.4 % / -0.86 % / -0.22 % for 320 / 1280 / 5120 faces (levels 2, 3, 4)
     np.testing.assert_allclose(np.array(vol_err[1:4]) * 100, [-3.4, -0.86, -0.22], atol=0.02)
     assert abs(vol_err[-1]) < 6e-4 and abs(area_err[-1]) < 3e-4
 
@@ -47,7 +48,7 @@ def test_box_exact():
 # -- sphericity ----------------------------------------------------------------------------
 
 def test_sphericity_reference_values():
-    # REFERENCE.md: sphere 1, cube 0.806, cylinder h = d 0.874, octahedron 0.846
+    # docs/references.md: sphere 1, cube 0.806, cylinder h = d 0.874, octahedron 0.846
     assert _mesh_sphericity(shapes.cube()) == pytest.approx(0.806, abs=0.005)
     assert _mesh_sphericity(shapes.cylinder(1.0, segments=64)) == pytest.approx(0.874, abs=0.005)
     oct_v, oct_f = convex_hull(np.vstack([np.eye(3), -np.eye(3)]))
@@ -183,3 +184,17 @@ def test_convexity_of_the_shell():
     gm = metrics.grain_metrics(g)
     assert gm.convexity == pytest.approx(m.volume / m.convex_hull.volume, rel=1e-9)
     assert gm.convexity < 0.8 and gm.mean_curvature < gm.equivalent_diameter ** -1 * 2
+
+
+@pytest.mark.parametrize("kind, ratios", [("box", (1.0, 1.0, 1.0)), ("box", (1.0, 2.0, 3.0)),
+                                          ("deformed_cube", (1.0, 1.0, 1.0))])
+def test_flat_faced_grains_have_a_curvature_histogram(kind, ratios):
+    # flat faces give vertex curvatures equal up to rounding; numpy refused to bin them
+    g = shapes.make_grain(GrainShape(kind=kind, box_ratios=ratios), 0.01, seed=3)
+    m = metrics.grain_metrics(g)
+    assert sum(m.curvature_histogram) == m.n_vertices
+    edges = np.asarray(m.curvature_bin_edges)
+    assert np.all(np.diff(edges) > 0)
+    assert edges[0] <= np.min(m.vertex_curvature) and np.max(m.vertex_curvature) <= edges[-1]
+    if kind == "box":  # volume sizing: the box holds the volume of the 1 cm sphere exactly
+        assert m.volume == pytest.approx(math.pi / 6 * 0.01 ** 3, rel=1e-9)

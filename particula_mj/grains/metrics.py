@@ -339,6 +339,16 @@ def _hull_volume(vertices: np.ndarray) -> float:
     return float(ConvexHull(np.asarray(vertices, dtype=float)).volume)
 
 
+def _histogram_range(values: np.ndarray, typical: float) -> tuple[float, float]:
+    """A histogram range that holds ``values`` and is never narrower than 1e-6 x ``typical``
+    (flat faces give curvatures that differ only by rounding, too close for numpy to bin)."""
+    lo, hi = float(values.min()), float(values.max())
+    pad = 1e-6 * max(abs(lo), abs(hi), abs(typical))
+    if hi - lo >= 2.0 * pad:
+        return lo, hi
+    return lo - pad, hi + pad
+
+
 def grain_metrics(grain: Grain, bins: int = 20) -> GrainMetrics:
     """All metrics of one grain.
 
@@ -366,7 +376,7 @@ def grain_metrics(grain: Grain, bins: int = 20) -> GrainMetrics:
     h, h_area = mean_curvature(v, f)
     h_mean = float((h * h_area).sum() / h_area.sum())
     d_eq = equivalent_diameter(vol)
-    counts, edges = np.histogram(h, bins=bins)
+    counts, edges = np.histogram(h, bins=bins, range=_histogram_range(h, 2.0 / d_eq))
     inertia = np.trace(m2) * np.eye(3) - m2
     return GrainMetrics(
         volume=float(vol),
