@@ -214,7 +214,7 @@ PACKING_STRUCTURE = [
 Loose (poured) and dense (poured, then shaken) packs of equal frictional spheres: a picture,
 the vertical porosity profile and the profile against distance to the side walls (the wall
 effect: porosity 1 at the wall, oscillating to the bulk value within ~4-5 diameters), and the
-distribution of coordination numbers (REFERENCE.md: frictional loose ~4.5-5, jammed ~6).
+distribution of coordination numbers (docs/references.md: frictional loose ~4.5-5, jammed ~6).
 Then the solid fraction of spheroid packs against aspect ratio (for frictionless jammed
 ellipsoids it peaks near aspect ratio ~1.5; Donev et al. 2004, Science 303, 990)."""),
     ("code", """\
@@ -358,7 +358,7 @@ POROSITY_VS_AMPLITUDE = [
 Al Ibrahim et al. (2019) built dense (shaken), frictionless packs of 2500 Perlin grains and
 found the porosity falling steeply as the grains become less spherical (amplitude 0 to 0.2),
 then flattening: monodisperse ~0.36 at amplitude 0 to ~0.28 at 1.0, log-normal polydisperse
-~0.32 to ~0.24 (REFERENCE.md). We repeat it with `sweep`: one spec field (the amplitude)
+~0.32 to ~0.24 (docs/references.md). We repeat it with `sweep`: one spec field (the amplitude)
 varied over values, several realizations each (different random streams, same seeds for every
 amplitude), porosity mean and 95% confidence interval.
 
@@ -427,7 +427,7 @@ for label, size in SIZES.items():
 # else the bulk porosity of the whole container up to the top surface
 metric = ("porosity_interior" if all(np.isfinite(t.raw["porosity_interior"]).all() for t in tables.values())
           else "porosity_bulk")
-PAPER = {"monodisperse": (0.36, 0.28), "log-normal": (0.32, 0.24)}  # amplitude 0 and 1.0 (REFERENCE.md)
+PAPER = {"monodisperse": (0.36, 0.28), "log-normal": (0.32, 0.24)}  # amplitude 0 and 1.0 (docs/references.md)
 
 fig, ax = plt.subplots(figsize=(6.4, 5.2))
 for (label, table), color in zip(tables.items(), ("tab:blue", "tab:orange")):

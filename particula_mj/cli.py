@@ -21,11 +21,14 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import tomllib
 from dataclasses import fields
 from pathlib import Path
 from typing import Any, Callable, Sequence
+
+from . import argtypes
 
 PROG = "particula-mj"
 
@@ -50,7 +53,7 @@ _MESH_FORMATS = (".stl", ".ply", ".obj")
 
 
 def _add_grain_parser(sub) -> None:
-    from particula_mj.spec import SHAPE_KINDS, SIZING_MODES
+    from particula_mj.spec import SHAPE_KINDS, SIZING_MODES, GrainShape
 
     p = sub.add_parser(
         "grain", help="make one grain or a set, print shape metrics, write meshes",
@@ -58,27 +61,34 @@ def _add_grain_parser(sub) -> None:
                     "metrics (table or --json), and optionally write their meshes.")
     p.add_argument("--toml", metavar="FILE", help="TOML file of GrainShape fields (top level or a [shape] "
                    "table; may also set diameter, seed, count); flags override it")
-    p.add_argument("--shape", choices=SHAPE_KINDS, help="grain kind (default sphere; 'mesh' with --mesh)")
-    p.add_argument("--diameter", type=float, help="target diameter in metres (default 0.01)")
-    p.add_argument("--sizing", choices=SIZING_MODES, help="what the diameter means (default volume)")
-    p.add_argument("--amplitude", type=float, help="Perlin amplitude, relative to the radius")
-    p.add_argument("--frequency", type=float, help="Perlin base frequency, cycles per radius")
-    p.add_argument("--octaves", type=int, help="fBm octaves")
-    p.add_argument("--lacunarity", type=float, help="frequency multiplier per octave")
-    p.add_argument("--persistence", type=float, help="amplitude multiplier per octave")
-    p.add_argument("--subdivisions", type=int, help="icosphere subdivision level")
-    p.add_argument("--aspect-ratio", type=float, dest="aspect_ratio", help="ellipsoid c/a (0.2 disk ... 5 needle)")
+    d = GrainShape()
+    p.add_argument("--shape", choices=SHAPE_KINDS, help=f"grain kind (default {d.kind}; 'mesh' with --mesh)")
+    p.add_argument("--diameter", type=argtypes.positive_float, help="target diameter in metres, > 0 (default 0.01)")
+    p.add_argument("--sizing", choices=SIZING_MODES, help="what the diameter means: volume (equal-volume sphere), "
+                   "inside_sphere (grain inscribed in it), contains_sphere (it inscribed in the grain) "
+                   f"(default {d.sizing})")
+    p.add_argument("--amplitude", type=float, help="Perlin displacement amplitude, relative to the radius, >= 0 "
+                   f"(perlin, deformed_cube; default {d.amplitude:g})")
+    p.add_argument("--frequency", type=float, help=f"Perlin base frequency, cycles per radius, > 0 (default {d.frequency:g})")
+    p.add_argument("--octaves", type=int, help=f"fBm octaves, 1 to 12 (default {d.octaves})")
+    p.add_argument("--lacunarity", type=float, help=f"frequency multiplier per octave, > 0 (default {d.lacunarity:g})")
+    p.add_argument("--persistence", type=float, help=f"amplitude multiplier per octave, > 0 (default {d.persistence:g})")
+    p.add_argument("--subdivisions", type=int, help=f"icosphere subdivision level, 0 to 6 (default {d.subdivisions})")
+    p.add_argument("--aspect-ratio", type=float, dest="aspect_ratio", help="ellipsoid c/a with a = b, > 0 "
+                   f"(0.2 disk ... 5 needle; default {d.aspect_ratio:g})")
     p.add_argument("--semi-axes", type=float, nargs=3, dest="semi_axes", metavar=("A", "B", "C"),
-                   help="ellipsoid semi-axis ratios")
+                   help="ellipsoid semi-axis ratios, each > 0, scaled by --sizing (default: from --aspect-ratio)")
     p.add_argument("--box-ratios", type=float, nargs=3, dest="box_ratios", metavar=("X", "Y", "Z"),
-                   help="box side ratios")
-    p.add_argument("--height-ratio", type=float, dest="height_ratio", help="cylinder height / diameter")
+                   help=f"box side ratios, each > 0 (default {' '.join(f'{r:g}' for r in d.box_ratios)})")
+    p.add_argument("--height-ratio", type=float, dest="height_ratio",
+                   help=f"cylinder height / diameter, > 0 (default {d.height_ratio:g})")
     p.add_argument("--max-hull-vertices", type=int, dest="max_hull_vertices",
-                   help="cap on each collision hull's vertices")
+                   help=f"cap on each convex collision part's vertices, 4 to 1024 (default {d.max_hull_vertices})")
     p.add_argument("--mesh", dest="mesh_path", metavar="FILE", help="STL/OBJ/PLY file (implies --shape mesh)")
-    p.add_argument("--seed", type=int, help="random seed (default 0); with --count grain i uses seed + i")
-    p.add_argument("--count", type=int, help="number of grains (default 1)")
-    p.add_argument("--json", action="store_true", help="print metrics as JSON")
+    p.add_argument("--seed", type=argtypes.seed, help="random seed, an integer in [0, 2**63 - 1] (default 0); "
+                   "with --count grain i uses seed + i")
+    p.add_argument("--count", type=argtypes.positive_int, help="number of grains, >= 1 (default 1)")
+    p.add_argument("--json", action="store_true", help="print metrics as JSON (SI units: m, m^2, m^3, 1/m)")
     p.add_argument("--out", metavar="FILE", help="write the mesh (.stl, .ply or .obj); with --count > 1 "
                    "a stem: FILE_000.stl, FILE_001.stl, ...")
     p.set_defaults(handler=_cmd_grain)
@@ -122,7 +132,7 @@ def _read_grain_toml(path: str) -> tuple[dict, dict]:
 
 def _grain_inputs(args) -> tuple[Any, float, int, int]:
     """GrainShape, diameter, seed and count from the TOML file and the flags."""
-    from particula_mj.spec import GrainShape, SpecError
+    from particula_mj.spec import SEED_MAX, GrainShape, SpecError
 
     shape, run = _read_grain_toml(args.toml) if args.toml else ({}, {})
     flags = {"kind" if k == "shape" else k: v for k, v in vars(args).items() if v is not None}
@@ -140,8 +150,8 @@ def _grain_inputs(args) -> tuple[Any, float, int, int]:
     if not (isinstance(count, int) and not isinstance(count, bool) and count >= 1):
         raise SpecError("--count", count, "must be an integer >= 1")
     seed = run.get("seed", 0)
-    if not (isinstance(seed, int) and not isinstance(seed, bool) and seed >= 0):
-        raise SpecError("--seed", seed, "must be an integer >= 0")
+    if not (isinstance(seed, int) and not isinstance(seed, bool) and 0 <= seed <= SEED_MAX - count):
+        raise SpecError("--seed", seed, f"must be an integer in [0, 2**63 - 1 - count = {SEED_MAX - count}]")
     diameter = run.get("diameter", 0.01)
     if not (isinstance(diameter, (int, float)) and not isinstance(diameter, bool)
             and math.isfinite(diameter) and diameter > 0):
@@ -150,11 +160,11 @@ def _grain_inputs(args) -> tuple[Any, float, int, int]:
 
 
 def _out_paths(out: str | None, count: int) -> list[Path | None]:
+    from particula_mj.io.paths import check_output_file
+
     if out is None:
         return [None] * count
-    path = Path(out)
-    if path.suffix.lower() not in _MESH_FORMATS:
-        raise ValueError(f"--out = '{out}': must end in {', '.join(_MESH_FORMATS)}")
+    path = check_output_file("--out", out, _MESH_FORMATS, create_parents=True)
     if count == 1:
         return [path]
     return [path.with_name(f"{path.stem}_{i:03d}{path.suffix}") for i in range(count)]
@@ -252,6 +262,12 @@ def _add_export_parser(sub) -> None:
     add_export_parser(sub)
 
 
+def _add_examples_parser(sub) -> None:
+    from .commands import add_examples_parser
+
+    add_examples_parser(sub)
+
+
 def _add_sweep_parser(sub) -> None:
     from .commands import add_sweep_parser
 
@@ -265,7 +281,7 @@ def _add_render_parser(sub) -> None:
 
 
 _SUBCOMMANDS: list[Callable] = [_add_run_parser, _add_convert_parser, _add_analyze_parser, _add_export_parser,
-                                _add_sweep_parser, _add_grain_parser, _add_render_parser]
+                                _add_sweep_parser, _add_grain_parser, _add_render_parser, _add_examples_parser]
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -304,6 +320,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, FileNotFoundError) as exc:
         print(_error_line(str(exc) or type(exc).__name__), file=sys.stderr)
         return 2
+    except OSError as exc:  # the disk refused a write the pre-flight checks could not foresee (full, removed)
+        if isinstance(exc, BrokenPipeError):  # output piped into e.g. 'head', which stopped reading
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no second error at exit
+            return 0
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"{PROG}: failed: {where}{exc.strerror or ' '.join(str(exc).split())}", file=sys.stderr)
+        return 1
     except RuntimeError as exc:  # a run that failed (diverged, did not settle, grain escaped)
         print(f"{PROG}: failed: {' '.join(str(exc).split())}", file=sys.stderr)
         return 1

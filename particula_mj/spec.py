@@ -44,18 +44,35 @@ def _require(name: str, value: Any, ok: bool, allowed: str) -> None:
 def _positive(name: str, value: float | None, allow_none: bool = False) -> None:
     if value is None and allow_none:
         return
-    _require(name, value, isinstance(value, (int, float)) and math.isfinite(value) and value > 0,
-             "must be a finite number > 0")
+    _require(name, value, _is_number(value) and value > 0, "must be a finite number > 0")
 
 
 def _nonnegative(name: str, value: float) -> None:
-    _require(name, value, isinstance(value, (int, float)) and math.isfinite(value) and value >= 0,
-             "must be a finite number >= 0")
+    _require(name, value, _is_number(value) and value >= 0, "must be a finite number >= 0")
 
 
 def _fraction(name: str, value: float, low_open: bool = False) -> None:
     ok = isinstance(value, (int, float)) and (0 < value <= 1 if low_open else 0 <= value <= 1)
     _require(name, value, ok, "must be in (0, 1]" if low_open else "must be in [0, 1]")
+
+
+def _is_number(value: Any) -> bool:
+    """A finite real number (bools are not numbers here)."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _positive_triple(name: str, value: Any) -> None:
+    _require(name, value, isinstance(value, (tuple, list)) and len(value) == 3
+             and all(_is_number(a) and a > 0 for a in value), "must be three finite numbers > 0")
+
+
+SEED_MAX = 2**63 - 1
+"""Largest seed: seeds are stored as 64-bit integers in pack files."""
+
+
+def _seed(name: str, value: Any) -> None:
+    _require(name, value, isinstance(value, int) and not isinstance(value, bool) and 0 <= value <= SEED_MAX,
+             f"must be an integer in [0, 2**63 - 1 = {SEED_MAX}]")
 
 
 def _choice(name: str, value: Any, options: tuple[str, ...]) -> None:
@@ -131,12 +148,8 @@ class GrainShape:
                  "must be an integer in [0, 6]")
         _positive("aspect_ratio", self.aspect_ratio)
         if self.semi_axes is not None:
-            _require("semi_axes", self.semi_axes,
-                     len(self.semi_axes) == 3 and all(isinstance(a, (int, float)) and a > 0 for a in self.semi_axes),
-                     "must be three numbers > 0")
-        _require("box_ratios", self.box_ratios,
-                 len(self.box_ratios) == 3 and all(isinstance(a, (int, float)) and a > 0 for a in self.box_ratios),
-                 "must be three numbers > 0")
+            _positive_triple("semi_axes", self.semi_axes)
+        _positive_triple("box_ratios", self.box_ratios)
         _positive("height_ratio", self.height_ratio)
         if self.kind == "mesh":
             _require("mesh_path", self.mesh_path, bool(self.mesh_path), "a mesh file path is required for kind 'mesh'")
@@ -295,9 +308,8 @@ class Container:
 
     def __post_init__(self):
         _choice("kind", self.kind, CONTAINER_KINDS)
-        _require("size", self.size, len(self.size) == 3 and all(
-            isinstance(s, (int, float)) and math.isfinite(s) and s > 0 for s in self.size),
-            "must be three numbers > 0 (metres)")
+        _require("size", self.size, isinstance(self.size, (tuple, list)) and len(self.size) == 3 and all(
+            _is_number(s) and s > 0 for s in self.size), "must be three finite numbers > 0 (metres)")
         _require("estimated_porosity", self.estimated_porosity,
                  isinstance(self.estimated_porosity, (int, float)) and 0 <= self.estimated_porosity < 1,
                  "must be in [0, 1)")
@@ -434,8 +446,10 @@ class SolverSettings:
             _choice("cone", self.cone, CONES)
         _positive("solref_timeconst", self.solref_timeconst, allow_none=True)
         if self.solimp is not None:
-            _require("solimp", self.solimp, len(self.solimp) == 3 and 0 < self.solimp[0] <= self.solimp[1] < 1
-                     and self.solimp[2] > 0, "must be (dmin, dmax, width) with 0 < dmin <= dmax < 1, width > 0")
+            ok = (isinstance(self.solimp, (tuple, list)) and len(self.solimp) == 3
+                  and all(_is_number(x) for x in self.solimp))
+            _require("solimp", self.solimp, ok and 0 < self.solimp[0] <= self.solimp[1] < 1 and self.solimp[2] > 0,
+                     "must be three numbers (dmin, dmax, width [m]) with 0 < dmin <= dmax < 1, width > 0")
         _positive("sleep_tolerance", self.sleep_tolerance, allow_none=True)
         _positive("settle_speed", self.settle_speed, allow_none=True)
         _positive("max_layer_time", self.max_layer_time)
@@ -474,7 +488,7 @@ class PackSpec:
     def __post_init__(self):
         _require("grain_count", self.grain_count, isinstance(self.grain_count, int) and self.grain_count >= 1,
                  "must be an integer >= 1")
-        _require("seed", self.seed, isinstance(self.seed, int) and self.seed >= 0, "must be an integer >= 0")
+        _seed("seed", self.seed)
         _choice("proportions_by", self.proportions_by, ("number", "volume"))
         _choice("protocol", self.protocol, PROTOCOLS)
         _require("layers", self.layers, len(self.layers) >= 1, "a pack needs at least one layer")
@@ -509,15 +523,21 @@ class PackSpec:
         data = to_dict(self)
         node: Any = data
         keys = path.split(".")
-        for key in keys[:-1]:
-            node = node[int(key)] if isinstance(node, list) else node.setdefault(key, {}) if isinstance(node, dict) else None
-            if node is None:
-                raise SpecError(path, value, "is not a field of the spec")
-        last = keys[-1]
-        if isinstance(node, list):
-            node[int(last)] = value
-        elif isinstance(node, dict):
-            node[last] = value
+        if not all(keys):
+            raise SpecError(path, value, "is not a dotted field path (an empty name between dots)")
+        for depth, key in enumerate(keys):
+            where = ".".join(keys[:depth])
+            last = depth == len(keys) - 1
+            if isinstance(node, list):
+                if not (key.isdigit() and int(key) < len(node)):
+                    raise SpecError(path, value, f"{where} has {len(node)} item(s): index it with 0 to {len(node) - 1}")
+                key = int(key)
+            elif not isinstance(node, dict):
+                raise SpecError(path, value, f"{where} = {node!r} is a single value, it has no field {key!r}")
+            if last:
+                node[key] = value
+            else:
+                node = node[key] if isinstance(node, list) else node.setdefault(key, {})
         try:
             return from_dict(data, base_dir=None, strict=True)
         except (KeyError, IndexError, ValueError) as exc:
@@ -596,8 +616,12 @@ def _convert(hint: Any, value: Any, path: str, base_dir: Path | None, strict: bo
             raise SpecError(path, value, "must be a list")
         if len(args) == 2 and args[1] is Ellipsis:
             return tuple(_convert(args[0], v, f"{path}[{i}]", base_dir, strict) for i, v in enumerate(value))
-        return tuple(float(v) if isinstance(v, int) and not isinstance(v, bool) and args and args[0] is float else v
-                     for v in value)
+        if args and args[0] is float:
+            for i, v in enumerate(value):
+                if not _is_number(v):
+                    raise SpecError(path, list(value), f"item {i} ({v!r}) must be a finite number")
+            return tuple(float(v) for v in value)
+        return tuple(value)
     if args and type(None) in args:  # Optional[X]
         inner = [a for a in args if a is not type(None)][0]
         return None if value is None else _convert(inner, value, path, base_dir, strict)

@@ -7,10 +7,16 @@ import h5py
 import numpy as np
 import pytest
 
+import particula_mj
 from particula_mj.cli import main
+from particula_mj.commands import _describe
+from particula_mj.examples import EXAMPLES as EXAMPLE_FILES
+from particula_mj.io.hdf5 import SCHEMA_VERSION
+from particula_mj.particula_compat import read_parameters
 from particula_mj.pack import Pack
+from particula_mj.examples import examples_dir
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "shared" / "particula-examples"
+EXAMPLES = examples_dir()  # Particula's example files, shipped in particula_mj/assets/particula
 
 
 @pytest.fixture(scope="module")
@@ -30,6 +36,46 @@ def test_run_default_writes_a_loadable_pack(pack_file):
         assert "grain_count = 60" in f.attrs["spec_toml"]
         assert json.loads(f.attrs["provenance"])["wall_time"]["total"] > 0
     assert not Path(str(pack_file) + ".part").exists()
+
+
+def test_summary_of_a_pack_without_interior_says_why(pack_file):
+    # 60 grains leave no interior at the default 4-diameter band: the summary said 'None' or
+    # failed on formatting it, after the file was written
+    text = _describe(Pack.load(pack_file))
+    assert "None" not in text and "nan" not in text
+    assert "interior n/a (wall_band = 4.0" in text
+
+
+def test_examples_are_shipped_listed_and_copied(tmp_path, capsys):
+    package = Path(particula_mj.__file__).resolve().parent
+    assert EXAMPLES.resolve().parent.name == "assets" and EXAMPLES.resolve().parent.parent == package.parent \
+        or package in EXAMPLES.resolve().parents  # source checkout (assets/ beside the package) or installed
+    assert "Al Ibrahim" in (EXAMPLES / "ORIGIN.md").read_text()
+    assert main(["examples"]) == 0
+    listing = capsys.readouterr().out
+    for name, file in EXAMPLE_FILES.items():
+        assert name in listing and file in listing
+    dest = tmp_path / "ex"
+    assert main(["examples", "--copy", str(dest)]) == 0
+    copied = {str(p.relative_to(dest)) for p in dest.rglob("*") if p.is_file()}
+    assert copied == {*EXAMPLE_FILES.values(), "ORIGIN.md", "PDFs/Mono.txt", "PDFs/Uniform.txt", "PDFs/Poly.txt",
+                      "PDFs/PDFLogNorm_mean_1_std_0.5.txt"}
+    # a copy works on its own: its size-PDF tables are found next to it
+    spec = read_parameters(dest / EXAMPLE_FILES["realistic"])
+    paths = {g.size.path for layer in spec.layers for g in layer.groups}
+    assert paths and all(Path(p).parent == (dest / "PDFs").resolve() for p in paths)
+
+
+def test_box_grains_pack(tmp_path):
+    """Packs of box grains failed on the curvature histogram of their flat faces."""
+    out = tmp_path / "box.h5"
+    assert main(["run", "--out", str(out), "--set", "grain_count=20", "--set", "layers.0.rest_time=0.1",
+                 "--set", 'layers.0.groups.0.shape.kind="box"', "--set", "layers.0.groups.0.shape.box_ratios=[1, 1.5, 2]",
+                 "--quiet"]) == 0
+    pack = Pack.load(out)
+    assert pack.n == 20 and {s.kind for s in pack.shapes} == {"box"}
+    # volume sizing: each box holds the volume of the sphere of its target diameter
+    np.testing.assert_allclose(pack.volume, np.pi / 6 * pack.scale ** 3, rtol=1e-9)
 
 
 def test_analyze_json(pack_file, capsys):
@@ -53,8 +99,11 @@ def test_export_mesh_voxels_results(pack_file, tmp_path):
 def test_particula_file_runs_and_converts(tmp_path):
     params = EXAMPLES / "Parameters_01_HelloWorld.txt"
     out = tmp_path / "hello.h5"
-    assert main(["run", str(params), "--out", str(out), "--set", "grain_count=30", "--quiet"]) == 0
-    assert Pack.load(out).n == 30
+    assert main(["run", "--example", "helloworld", "--out", str(out), "--set", "grain_count=30", "--quiet"]) == 0
+    pack = Pack.load(out)
+    assert pack.n == 30 and pack.shapes[0].kind == "sphere"  # Hello World: mono-sized spheres
+    with h5py.File(out) as f:
+        assert f.attrs["schema_version"] == SCHEMA_VERSION and f.attrs["format_version"] == 1
     toml = tmp_path / "hello.toml"
     assert main(["convert", str(params), str(toml), "--quiet"]) == 0
     assert "grain_count = 100" in toml.read_text()
@@ -71,7 +120,8 @@ def test_particula_file_runs_and_converts(tmp_path):
     (["sweep", "layers.0.groups.0.shape.amplitude", "0.1", "abc"], "layers[0].groups[0].shape.amplitude = 'abc'"),
     # an error raised inside the process pool reaches the user as the same one line
     (["sweep", "layers.0.groups.0.shape.amplitude", "0.1", "0.4", "--workers", "2", "--realizations", "1",
-      "--set", "grain_count=60"], "container.size"),   # too few grains for the auto-sized box
+      "--set", "grain_count=60", "--set", "container.auto_size=false", "--set", "container.size=[0.01, 0.01, 0.1]"],
+     "container.size"),   # a box narrower than two grains, found while planning in the worker
 ])
 def test_bad_input_is_one_line_exit_2(argv, needle, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)

@@ -101,7 +101,7 @@ def test_dense_is_denser_than_loose_for_the_same_seed_and_grains(loose, dense):
 
 
 def test_frictional_loose_pour_is_in_the_poured_range(loose):
-    """REFERENCE.md: poured frictional spheres, porosity ~0.38-0.42. The interior here holds
+    """docs/references.md: poured frictional spheres, porosity ~0.38-0.42. The interior here holds
     ~200 grains; seed-to-seed scatter of its porosity measured at 0.006 (3 seeds), so the lower
     bound is widened by 0.01."""
     porosity = pack_interior(loose).porosity
@@ -109,7 +109,7 @@ def test_frictional_loose_pour_is_in_the_poured_range(loose):
 
 
 def test_frictionless_dense_is_near_random_close_packing(frictionless_dense):
-    """REFERENCE.md: random close packing, porosity 0.355-0.366 (hard spheres). Two known
+    """docs/references.md: random close packing, porosity 0.355-0.366 (hard spheres). Two known
     biases push ours lower, and the window is widened by them: MuJoCo's soft contacts let
     spheres overlap (mean overlap asserted below 0.6 % of d, which compresses the pack by
     ~3 x overlap / d, up to ~0.012 in porosity), and frictionless spheres settling on a flat
@@ -133,7 +133,7 @@ def test_no_grain_leaves_the_container_while_shaking(dense, frictionless_dense):
         assert diag["escaped"] == 0
         assert diag["max_tracking_error"] < 0.5  # the walls follow the targets
         # the solver sees the walls move: transient contacts while shaking stay shallow
-        # (measured 3.1 % of d at most; a teleported container gave 2.4 d, DESIGN.md)
+        # (measured 3.1 % of d at most; a teleported container gave 2.4 d, docs/references.md)
         assert diag["max_penetration"] < 0.05 * p.scale.min()
         r = p.bounding_radius()
         assert inside_container(p.container, p.position, r).all()

@@ -11,10 +11,9 @@ from scipy import stats
 
 from particula_mj.grains import distributions as D
 from particula_mj.spec import SizeDistribution, SpecError
+from particula_mj.examples import examples_dir
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "shared" / "particula-examples"
-if not EXAMPLES.is_dir():  # the checkout may sit elsewhere; fall back to the shared folder
-    EXAMPLES = Path("/work/shared/particula-examples")
+EXAMPLES = examples_dir()  # Particula's example files, shipped in particula_mj/assets/particula
 PDFS = EXAMPLES / "PDFs"
 N = 4000
 

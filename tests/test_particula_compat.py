@@ -12,10 +12,9 @@ import pytest
 from particula_mj import spec as S
 from particula_mj.particula_compat import MAPPING, convert, mapping_markdown, read_parameters
 from particula_mj.spec import SpecError
+from particula_mj.examples import examples_dir
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "shared" / "particula-examples"
-if not EXAMPLES.is_dir():
-    EXAMPLES = Path("/work/shared/particula-examples")
+EXAMPLES = examples_dir()  # Particula's example files, shipped in particula_mj/assets/particula
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "particula.md"
 
 # file -> (grain count, container, layers, [(shape, grading, PDF) per group])

@@ -9,10 +9,9 @@ from particula_mj.grains.distributions import split_counts
 from particula_mj.particula_compat import read_parameters
 from particula_mj.sim.deposit import inside_container
 from particula_mj.sim.protocol import build_pack
+from particula_mj.examples import examples_dir
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "shared" / "particula-examples"
-if not EXAMPLES.is_dir():
-    EXAMPLES = Path("/work/shared/particula-examples")
+EXAMPLES = examples_dir()  # Particula's example files, shipped in particula_mj/assets/particula
 FILES = sorted(EXAMPLES.glob("Parameters_*.txt"))
 CI_GRAINS = 40
 

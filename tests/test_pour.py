@@ -105,8 +105,27 @@ def test_too_small_container_is_refused():
         build_pack(spec)
 
 
+def test_auto_size_keeps_its_own_width_rule():
+    """A few large grains: the auto-sized container used to come out narrower than two of the
+    largest grain and was then refused ('set auto_size = true' while it was). Planning only."""
+    from particula_mj import default_spec
+    from particula_mj.sim.population import MIN_WIDTH_OVER_GRAIN, auto_container, plan_population
+
+    for seed in (5, 11):  # default spec at 40 grains: these seeds failed
+        pop = plan_population(default_spec().with_value("grain_count", 40).with_value("seed", seed))
+        d_max = float(np.max(pop.radius)) * 2
+        assert min(pop.container.size[:2]) >= MIN_WIDTH_OVER_GRAIN * d_max * (1 - 1e-12)
+    # widened at the same volume: the expected fill is unchanged
+    c = S.Container(size=(1.0, 1.0, 1.5), estimated_porosity=0.4, buffer=0.3)
+    solid = 10 * math.pi / 6 * 0.01 ** 3
+    narrow, wide = auto_container(c, solid, 0.001), auto_container(c, solid, 0.015)
+    assert min(narrow.size[:2]) >= 2 * 0.001 and narrow.size[0] / narrow.size[2] == pytest.approx(1 / 1.5)
+    assert min(narrow.size[:2]) < 2 * 0.015 and min(wide.size[:2]) == pytest.approx(2 * 0.015)
+    assert np.prod(wide.size) == pytest.approx(np.prod(narrow.size)) == pytest.approx(solid / 0.6 / 0.7)
+
+
 def test_poured_frictional_spheres_solid_fraction_in_published_range():
-    """REFERENCE.md: poured frictional (mu ~0.3-0.6) monodisperse spheres have a solid
+    """docs/references.md: poured frictional (mu ~0.3-0.6) monodisperse spheres have a solid
     fraction of ~0.58-0.62. 1000 spheres in a box 12.5 diameters wide; the interior excludes
     2.5 diameters at walls, floor and top (about 90 grain volumes remain, statistical scatter
     ~0.01), so the published range itself is the tolerance."""

@@ -584,6 +584,17 @@ def _wall_distance(region: Region, x, y):
     return np.minimum(dx, dy)
 
 
+def _check_settings(wall_band: float, voxels_per_diameter: float, n_offsets: int) -> None:
+    """ValueError naming the first setting out of range (checked before any voxel work)."""
+    if not (isinstance(wall_band, (int, float)) and math.isfinite(wall_band) and wall_band >= 0):
+        raise ValueError(f"wall_band = {wall_band!r}: must be a finite number >= 0 (mean diameters)")
+    if not (isinstance(voxels_per_diameter, (int, float)) and math.isfinite(voxels_per_diameter)
+            and voxels_per_diameter > 0):
+        raise ValueError(f"voxels_per_diameter = {voxels_per_diameter!r}: must be a finite number > 0")
+    if not (isinstance(n_offsets, int) and n_offsets >= 1):
+        raise ValueError(f"n_offsets = {n_offsets!r}: must be an integer >= 1")
+
+
 def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
                     voxels_per_diameter: float = DEFAULT_VOXELS_PER_DIAMETER,
                     n_offsets: int = DEFAULT_OFFSETS, seed: int = 0, bin_width: float = 0.1,
@@ -612,6 +623,7 @@ def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
         'wall', 'radial' (cylinders) and 'rev'; lengths in m, and the same in mean diameters
         where noted (``*_d``).
     """
+    _check_settings(wall_band, voxels_per_diameter, n_offsets)
     d = mean_diameter(pack)
     top = top_surface(pack)
     sol = pack_solids(pack)

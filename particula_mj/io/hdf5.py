@@ -1,8 +1,9 @@
 """HDF5, the main pack format.
 
-Layout (format ``particula_mj.pack`` version 1)::
+Layout (format ``particula_mj.pack``, schema version 1.1)::
 
-    /                 attrs: format, format_version, spec_toml, model_xml, provenance (JSON),
+    /                 attrs: format, format_version (major schema version), schema_version
+                             ("MAJOR.MINOR"), spec_toml, model_xml, provenance (JSON),
                              seed, particula_mj_version, mujoco_version
     /grains/          one dataset per per-grain column, shape (n,) or (n, k):
                       id, layer, group, shape_id, scale [m], position [m], quaternion (w,x,y,z),
@@ -20,6 +21,10 @@ Layout (format ``particula_mj.pack`` version 1)::
 
 The file is written to ``<path>.part`` and renamed when complete, so an interrupted write
 never leaves a file that looks complete.
+
+Compatibility: a minor schema version only adds datasets or attributes, so this reader opens
+every 1.x file (1.0 files have no ``schema_version``); a file of a newer major version is
+refused with a message saying to upgrade. The history of versions is in CHANGELOG.md.
 """
 
 from __future__ import annotations
@@ -34,10 +39,16 @@ import numpy as np
 
 from ..grains.grain import ConvexPart, Grain
 from ..pack import Contacts, ContainerGeometry, LidState, Pack
-from ..spec import loads
+from ..spec import SpecError, loads
 
 FORMAT = "particula_mj.pack"
 FORMAT_VERSION = 1
+"""Major schema version (attribute ``format_version``): a reader refuses a file whose major
+version is newer than its own, since a new major version may rename or remove datasets."""
+SCHEMA_VERSION = "1.1"
+"""Full schema version ``MAJOR.MINOR`` (attribute ``schema_version``, from 1.1 on). A minor
+version only adds datasets or attributes, so any 1.x reader reads any 1.y file; files
+without the attribute are 1.0."""
 GRAIN_COLUMNS = ("layer", "group", "shape_id", "scale", "position", "quaternion", "volume", "area",
                  "sphericity", "equivalent_diameter", "mass", "density", "active", "cemented")
 CONTACT_COLUMNS = ("pairs", "points", "normals", "normal_force", "tangential_force", "distance")
@@ -69,6 +80,7 @@ def save_pack(pack: Pack, path: str | Path) -> Path:
         with h5py.File(tmp, "w") as f:
             f.attrs["format"] = FORMAT
             f.attrs["format_version"] = FORMAT_VERSION
+            f.attrs["schema_version"] = SCHEMA_VERSION
             f.attrs["spec_toml"] = pack.provenance.get("spec_toml") or _spec_toml(pack)
             f.attrs["model_xml"] = pack.model_xml
             f.attrs["provenance"] = to_json({k: v for k, v in pack.provenance.items() if k != "spec_toml"})
@@ -133,18 +145,44 @@ def _check(path: Path) -> None:
         raise NotAPackError(f"{str(path)!r} is not an HDF5 file, so not a particula_mj pack")
 
 
+def _check_version(path: Path, attrs) -> None:
+    """NotAPackError if the file's schema is newer (major version) than this reader's."""
+    major = attrs.get("format_version", FORMAT_VERSION)
+    full = attrs.get("schema_version", f"{major}.0")
+    if isinstance(full, bytes):
+        full = full.decode()
+    if int(major) > FORMAT_VERSION:
+        raise NotAPackError(f"{str(path)!r} is a pack of schema version {full}, newer than this particula_mj "
+                            f"reads ({FORMAT_VERSION}.x, up to {SCHEMA_VERSION}); upgrade particula_mj to open it")
+
+
 def load_pack(path: str | Path) -> Pack:
     """Read a pack written by :func:`save_pack`.
 
     Raises:
         FileNotFoundError: no such file.
-        NotAPackError: not HDF5, or HDF5 without the pack format marker.
+        NotAPackError: not HDF5, HDF5 without the pack format marker, a newer major schema
+            version, or a pack whose datasets are missing or unreadable (a truncated file).
     """
     path = Path(path)
     _check(path)
+    try:
+        return _read_pack(path)
+    except SpecError as exc:
+        raise NotAPackError(f"{str(path)!r}: the spec stored in the pack is not valid for this particula_mj: {exc}") from None
+    except (KeyError, OSError, ValueError, TypeError) as exc:
+        if isinstance(exc, (NotAPackError, FileNotFoundError)):
+            raise
+        what = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+        raise NotAPackError(f"{str(path)!r} is not a complete particula_mj pack (truncated or damaged?): "
+                            f"{' '.join(str(what).split())}") from None
+
+
+def _read_pack(path: Path) -> Pack:
     with h5py.File(path, "r") as f:
         if f.attrs.get("format") != FORMAT:
             raise NotAPackError(f"{str(path)!r} is an HDF5 file but not a particula_mj pack (no '{FORMAT}' format attribute)")
+        _check_version(path, f.attrs)
         spec = loads(f.attrs["spec_toml"])
         g = f["grains"]
         cols = {name: g[name][()] for name in GRAIN_COLUMNS}

@@ -22,6 +22,8 @@ from ..pack import ContainerGeometry
 from ..spec import Container, GrainGroup, PackSpec, SpecError
 
 RANDOM_SHAPE_KINDS = ("perlin", "deformed_cube")
+MIN_WIDTH_OVER_GRAIN = 2.0
+"""The container's inner width must hold this many of the largest grain's bounding diameter."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -115,6 +117,9 @@ def auto_container(container: Container, solid_volume: float, d_max: float) -> C
 
     With ``auto_size`` the given size is scaled (proportions kept) so that the expected bulk
     volume ``solid_volume / (1 - estimated_porosity)`` fills ``1 - buffer`` of the height.
+    Where that leaves the container narrower than :data:`MIN_WIDTH_OVER_GRAIN` largest grains
+    (few or large grains), it is widened to that width and lowered so that its volume, and
+    so the expected fill, stays the same.
 
     Args:
         container: the spec's container.
@@ -129,7 +134,10 @@ def auto_container(container: Container, solid_volume: float, d_max: float) -> C
         base = math.pi * x * x / 4 * z if container.kind == "cylinder" else x * y * z
         s = (bulk / ((1.0 - container.buffer) * base)) ** (1.0 / 3.0)
         x, y, z = x * s, y * s, z * s
-    if min(x, y) < 2.0 * d_max:
+        widen = MIN_WIDTH_OVER_GRAIN * d_max / min(x, y)
+        if widen > 1.0:  # few grains: widen to the width rule, same volume (a flatter container)
+            x, y, z = x * widen, y * widen, z / widen**2
+    if min(x, y) < MIN_WIDTH_OVER_GRAIN * d_max:
         raise SpecError("container.size", container.size,
                         f"the container's width ({min(x, y):.4g} m) must be at least two of the largest "
                         f"grain's diameter ({d_max:.4g} m); enlarge it or set auto_size = true")
