@@ -91,7 +91,7 @@ def test_volume_proportions_give_equal_volumes():
     small = S.GrainGroup(name="small", size=S.SizeDistribution(kind="constant", diameter=0.006))
     large = S.GrainGroup(name="large", size=S.SizeDistribution(kind="constant", diameter=0.012))
     spec = S.PackSpec(grain_count=180, proportions_by="volume", layers=(S.Layer(groups=(small, large)),))
-    from particula_mj.sim.population import plan_population
+    from particula_mj.plan.population import plan_population
     pop = plan_population(spec)
     v = pop.volume
     v_small, v_large = v[pop.group == 0].sum(), v[pop.group == 1].sum()
@@ -109,7 +109,7 @@ def test_auto_size_keeps_its_own_width_rule():
     """A few large grains: the auto-sized container used to come out narrower than two of the
     largest grain and was then refused ('set auto_size = true' while it was). Planning only."""
     from particula_mj import default_spec
-    from particula_mj.sim.population import MIN_WIDTH_OVER_GRAIN, auto_container, plan_population
+    from particula_mj.plan.population import MIN_WIDTH_OVER_GRAIN, auto_container, plan_population
 
     for seed in (5, 11):  # default spec at 40 grains: these seeds failed
         pop = plan_population(default_spec().with_value("grain_count", 40).with_value("seed", seed))
