@@ -33,3 +33,21 @@ def test_docs_link_only_to_files_that_exist():
             if "://" not in target and not (doc.parent / target).exists():
                 missing.append(f"{doc.relative_to(ROOT)} -> {target}")
     assert missing == []
+
+
+def test_licence_and_citation_files():
+    import tomllib
+
+    import yaml
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    licence = (ROOT / "LICENSE").read_text()
+    assert "Apache License" in licence and "Version 2.0, January 2004" in licence
+    assert "END OF TERMS AND CONDITIONS" in licence and project["license"]["text"] == "Apache-2.0"
+    cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
+    assert cff["cff-version"] == "1.2.0" and cff["license"] == "Apache-2.0"
+    assert cff["version"] == project["version"]
+    paper = cff["references"][0]
+    assert paper["doi"] == "10.1190/geo2018-0481.1" and paper["journal"] == "Geophysics"
+    assert [a["family-names"] for a in paper["authors"]] == ["Al Ibrahim", "Kerimov", "Mukerji", "Mavko"]
+    assert "## Pack file schema" in (ROOT / "CHANGELOG.md").read_text()
