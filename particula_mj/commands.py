@@ -13,6 +13,7 @@ import time
 from pathlib import Path
 
 from . import argtypes
+from .io.paraview import VTK_FORMATS
 from .io.paths import check_output_file, check_output_folder
 from .spec import PackSpec, SpecError
 
@@ -188,8 +189,12 @@ def _check_export_path(args: argparse.Namespace) -> Path:
     out = Path(args.out)
     if args.what == "mesh" and args.per_grain and (out.is_dir() or not out.suffix):
         return check_output_folder("--out", out)
+    if args.what == "mesh" and args.per_grain and out.suffix.lower().lstrip(".") in VTK_FORMATS:
+        raise SpecError("--out", args.out, "--per-grain writes .stl/.ply/.obj files; a .vtu/.vtk file holds every "
+                        "grain with its id as cell data")
     if args.what == "mesh":
-        return check_output_file("--out", out, tuple(f".{f}" for f in MESH_FORMATS), create_parents=True)
+        return check_output_file("--out", out, tuple(f".{f}" for f in (*MESH_FORMATS, *VTK_FORMATS)),
+                                 create_parents=True)
     if args.what == "voxels":
         return check_output_file("--out", out, tuple(VOXEL_FORMATS), create_parents=True)
     return check_output_file("--out", out)
@@ -202,7 +207,11 @@ def cmd_export(args: argparse.Namespace) -> int:
     out = _check_export_path(args)
     pack = Pack.load(args.pack)
     suffix = out.suffix.lower()
-    if args.what == "mesh":
+    if args.what == "mesh" and suffix.lstrip(".") in VTK_FORMATS:
+        from .io.paraview import export_vtk
+
+        written = export_vtk(pack, out)
+    elif args.what == "mesh":
         from .io.meshes import export_meshes
 
         written = export_meshes(pack, out, per_grain=args.per_grain)
@@ -218,7 +227,8 @@ def cmd_export(args: argparse.Namespace) -> int:
     else:  # pragma: no cover - argparse restricts choices
         raise SpecError("WHAT", args.what, "must be mesh, voxels or results-dat")
     if not args.quiet:
-        print(f"wrote {written if not isinstance(written, list) else f'{len(written)} files'} ({suffix or 'folder'})")
+        names = [str(w) for w in (written if isinstance(written, list) else [written])]
+        print(f"wrote {', '.join(names) if len(names) <= 2 else f'{len(names)} files'} ({suffix or 'folder'})")
     return 0
 
 
@@ -314,8 +324,10 @@ def add_export_parser(sub) -> None:
                                    "image (True = pore), or as Particula's Results.dat (metres).")
     p.add_argument("pack", metavar="PACK", help="pack file (.h5)")
     p.add_argument("what", choices=["mesh", "voxels", "results-dat"], help="what to write")
-    p.add_argument("--out", required=True, help="output file: mesh .stl/.ply/.obj; voxels .npy/.h5/.hdf5/.tif/"
-                   ".tiff; results-dat any name; with --per-grain a folder or a name pattern")
+    p.add_argument("--out", required=True, help="output file: mesh .stl/.ply/.obj, or .vtu/.vtk for ParaView (per-grain "
+                   "cell data: grain_id, layer, group, diameter [m], equivalent_diameter [m], sphericity, "
+                   "coordination; the container in <name>_container.vtu); voxels .npy/.h5/.hdf5/.tif/.tiff; "
+                   "results-dat any name; with --per-grain a folder or a name pattern")
     p.add_argument("--per-grain", action="store_true", help="meshes: one file per grain (grain_00000.stl, ...)")
     p.add_argument("--voxels-per-diameter", type=argtypes.positive_float, default=10.0,
                    help="voxels: resolution, voxels per mean grain diameter, > 0 (default 10)")

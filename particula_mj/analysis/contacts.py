@@ -278,6 +278,24 @@ def interior_grains(pack, contacts: Contacts | None = None, exclude_band: float 
     return out
 
 
+def _contacts_or_geometric(pack, contacts: Contacts | None) -> tuple[Contacts, str]:
+    """``contacts``, else the pack's, else (no grain-grain contact stored) geometric ones."""
+    if contacts is not None:
+        return contacts, "pack"
+    if len(pack.contacts.between_grains()) == 0:
+        return geometric_contacts(pack), "geometric"
+    return pack.contacts, "pack"
+
+
+def contact_counts(pack, contacts: Contacts | None = None) -> np.ndarray:
+    """(n,) int: distinct grain neighbours of every grain (walls and lid not counted).
+
+    ``contacts`` default: the pack's, or geometric contacts when it stores none."""
+    contacts, _ = _contacts_or_geometric(pack, contacts)
+    pairs, _, _, _ = _unique_pairs(contacts)
+    return np.bincount(pairs.ravel(), minlength=pack.n)[:pack.n] if len(pairs) else np.zeros(pack.n, int)
+
+
 def coordination(pack, contacts: Contacts | None = None, exclude_band: float = DEFAULT_EXCLUDE_BAND,
                  rattler_threshold: int = RATTLER_THRESHOLD, max_gap: float | None = None,
                  min_force: float | None = None, top: float | None = None) -> dict:
@@ -300,14 +318,9 @@ def coordination(pack, contacts: Contacts | None = None, exclude_band: float = D
         'count': [...]}), 'source' ('pack' or 'geometric'), 'per_grain' (n,) list (all
         grains, -1 outside the interior).
     """
-    source = "pack"
-    if contacts is None:
-        contacts = pack.contacts
-        if len(contacts.between_grains()) == 0:
-            contacts, source = geometric_contacts(pack), "geometric"
+    contacts, source = _contacts_or_geometric(pack, contacts)
     contacts = _filter(contacts, max_gap, min_force)
-    pairs, _, _, _ = _unique_pairs(contacts)
-    z = np.bincount(pairs.ravel(), minlength=pack.n)[:pack.n] if len(pairs) else np.zeros(pack.n, int)
+    z = contact_counts(pack, contacts)
     inner = interior_grains(pack, contacts, exclude_band, top)
     zi = z[inner]
     ratt = zi < rattler_threshold
@@ -425,4 +438,4 @@ def fabric_tensor(pack, contacts: Contacts | None = None, grains: np.ndarray | N
 
 
 __all__ = ["DEFAULT_EXCLUDE_BAND", "RATTLER_THRESHOLD", "geometric_contacts", "interior_grains",
-           "coordination", "force_statistics", "fabric_tensor"]
+           "contact_counts", "coordination", "force_statistics", "fabric_tensor"]
