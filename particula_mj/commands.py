@@ -170,15 +170,36 @@ def cmd_analyze(args: argparse.Namespace) -> int:
     return 0
 
 
-def _print_tree(d, indent: int = 0) -> None:
-    for k, v in d.items():
-        if isinstance(v, dict):
+def _short(value) -> str:
+    """Numbers to 6 significant digits, lists (nested too) item by item."""
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    if isinstance(value, list):
+        return "[" + ", ".join(_short(v) for v in value) + "]"
+    return str(value)
+
+
+def _print_tree(d, indent: int = 0, path: str = "") -> None:
+    """Print an analysis result as an indented tree, each number with its unit."""
+    from .analysis.tables import unit
+
+    def show(value, u: str) -> str:
+        if value is None:
+            return "n/a"
+        value = _short(value)
+        return f"{value} {u}" if u and u != "-" else str(value)
+
+    items = enumerate(d) if isinstance(d, list) else d.items()
+    for k, v in items:
+        key = f"{path}.{k}" if path else str(k)
+        if isinstance(v, (dict, list)) and (isinstance(v, dict) or (v and isinstance(v[0], dict))):
             print(" " * indent + f"{k}:")
-            _print_tree(v, indent + 2)
+            _print_tree(v, indent + 2, key if not isinstance(d, list) else path)
         elif isinstance(v, list) and len(v) > 8:
-            print(" " * indent + f"{k}: [{len(v)} values]")
+            u = unit(key)
+            print(" " * indent + f"{k}: [{len(v)} values{', ' + u if u and u != '-' else ''}]")
         else:
-            print(" " * indent + f"{k}: {v}")
+            print(" " * indent + f"{k}: {show(v, unit(key))}")
 
 
 def _check_export_path(args: argparse.Namespace) -> Path:
@@ -307,7 +328,8 @@ def add_analyze_parser(sub) -> None:
                        description="Analyse a pack file: porosity (bulk and interior, by exact mesh volumes "
                                    "and by voxels), coordination, contact forces, fabric and shape statistics.")
     p.add_argument("pack", metavar="PACK", help="pack file written by 'particula-mj run' (.h5)")
-    p.add_argument("--json", action="store_true", help="print JSON (numbers in SI units) instead of text")
+    p.add_argument("--json", action="store_true", help="print JSON (SI units: m, m^3, N; lengths also in mean "
+                   "diameters where a key ends in _d) instead of text with units")
     p.add_argument("--wall-band", type=argtypes.nonnegative_float, default=DEFAULT_WALL_BAND,
                    help="band left out of the interior region next to walls, floor and top surface, in mean "
                         f"grain diameters, >= 0 (default {DEFAULT_WALL_BAND:g})")

@@ -505,7 +505,7 @@ class PackSpec:
         """Return a copy with one field replaced; ``path`` is dotted, list items by index
         (``layers.0.groups.0.shape.amplitude``). String values are parsed as TOML values."""
         if isinstance(value, str):
-            value = _parse_value(value)
+            value = parse_value(value)
         data = to_dict(self)
         node: Any = data
         keys = path.split(".")
@@ -534,7 +534,9 @@ class PackSpec:
 
 # -- dict / TOML conversion ---------------------------------------------------------------
 
-def _parse_value(text: str) -> Any:
+def parse_value(text: str) -> Any:
+    """A command-line value as TOML (``"0.3"`` -> 0.3, ``"[1, 2]"`` -> [1, 2]); text that is
+    not a TOML value stays text."""
     try:
         return tomllib.loads(f"v = {text}")["v"]
     except tomllib.TOMLDecodeError:

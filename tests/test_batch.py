@@ -68,3 +68,34 @@ def test_errors_of_pool_workers_survive_pickling():
     f = pickle.loads(pickle.dumps(ContainerFull(0.12, 0.1)))
     assert "0.12 m" in str(f) and (f.pile_top, f.ceiling) == (0.12, 0.1)
 
+
+
+def test_sweep_table_to_dataframe_with_numeric_values():
+    raw = {"porosity_bulk": np.array([[0.40, 0.42, 0.44], [0.30, 0.31, np.nan]])}
+    table = SweepTable("layers.0.groups.0.friction", (0.1, 0.5), raw, np.array([[7, 8, 9], [7, 8, 9]]))
+    df = table.to_dataframe()
+    assert list(df.columns) == ["layers.0.groups.0.friction", "porosity_bulk_mean", "porosity_bulk_std",
+                                "porosity_bulk_ci95", "porosity_bulk_n"]
+    assert df["layers.0.groups.0.friction"].dtype.kind == "f"
+    assert df["porosity_bulk_mean"].tolist() == pytest.approx([0.42, 0.305])
+    assert df["porosity_bulk_std"].iloc[0] == pytest.approx(0.02)          # ddof 1
+    assert df["porosity_bulk_ci95"].iloc[0] == pytest.approx(4.302653 * 0.02 / np.sqrt(3), rel=1e-6)  # t(0.975, 2)
+    assert df["porosity_bulk_n"].tolist() == [3, 2]
+    long = table.to_dataframe(per_realization=True)
+    assert len(long) == 6 and long["seed"].tolist() == [7, 8, 9, 7, 8, 9]
+    assert long["layers.0.groups.0.friction"].tolist() == [0.1, 0.1, 0.1, 0.5, 0.5, 0.5]
+
+
+def test_sweep_stores_command_line_values_as_numbers(monkeypatch):
+    from particula_mj.sim import batch
+
+    seen = []
+
+    def fake_run_specs(specs, backend="cpu", **kwargs):
+        seen.extend(specs)
+        return [batch.Summary(s.seed, s.grain_count, 0.4, 0.35, 5.0, 0.001, 1.0) for s in specs]
+
+    monkeypatch.setattr(batch, "run_specs", fake_run_specs)
+    table = sweep(tiny_spec(), "layers.0.groups.0.friction", ["0.3", "1"], realizations=2)
+    assert table.values == (0.3, 1) and [s.layers[0].groups[0].friction for s in seen] == [0.3, 0.3, 1.0, 1.0]
+    assert table.to_dataframe()["layers.0.groups.0.friction"].tolist() == [0.3, 1.0]

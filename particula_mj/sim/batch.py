@@ -27,7 +27,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from ..spec import PackSpec, SpecError
+from ..spec import PackSpec, SpecError, parse_value
 
 BACKENDS = ("cpu", "dask", "mjx")
 METRICS = ("porosity_bulk", "porosity_interior", "coordination_mean", "max_penetration_over_d", "wall_time")
@@ -197,6 +197,38 @@ class SweepTable:
             rows.append(row)
         return rows
 
+    def to_dataframe(self, per_realization: bool = False):
+        """The sweep as a pandas DataFrame.
+
+        Args:
+            per_realization: one row per (value, realization) with its seed and every metric;
+                default one row per value with ``<metric>_mean``, ``_std``, ``_ci95`` (95 %
+                Student-t half-width) and ``_n`` (finite realizations).
+
+        Returns:
+            The DataFrame; its first column is named after the swept parameter and holds the
+            values as numbers where they are numbers.
+        """
+        import pandas as pd
+
+        if per_realization:
+            n_values, n_real = self.seeds.shape
+            df = pd.DataFrame({
+                self.parameter: np.repeat(np.array(self.values, dtype=object), n_real),
+                "realization": np.tile(np.arange(n_real), n_values),
+                "seed": self.seeds.ravel(),
+                **{m: x.ravel() for m, x in self.raw.items()},
+            })
+        else:
+            cols: dict[str, Any] = {self.parameter: list(self.values)}
+            for m in self.raw:
+                for k, v in self.stats(m).items():
+                    cols[f"{m}_{'ci95' if k == 'ci95' else k}"] = v
+            df = pd.DataFrame(cols)
+        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in self.values):
+            df[self.parameter] = pd.to_numeric(df[self.parameter])
+        return df
+
     def format(self) -> str:
         """A printable table of the porosity and coordination summaries."""
         head = f"{self.parameter:>28}  {'bulk porosity':>22}  {'interior porosity':>22}  {'coordination':>18}"
@@ -260,7 +292,8 @@ def sweep(spec: PackSpec, parameter: str, values: Sequence, realizations: int = 
     """
     if len(values) == 0:
         raise SpecError("values", values, "give at least one value")
-    grid = [[s.with_value(parameter, v if isinstance(v, str) else _toml(v)) for s in realization_specs(spec, realizations)]
+    values = tuple(parse_value(v) if isinstance(v, str) else v for v in values)  # "0.3" -> 0.3
+    grid = [[s.with_value(parameter, _toml(v) if isinstance(v, str) else v) for s in realization_specs(spec, realizations)]
             for v in values]
     t = time.perf_counter()
     flat = run_specs([s for row in grid for s in row], backend, **kwargs)
