@@ -123,12 +123,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     spec, notes, out = spec_and_output(args)
     if args.results_dat:
         check_output_file("--results-dat", args.results_dat)
-    quiet = args.quiet or not sys.stderr.isatty()
     if not args.quiet:
         for note in notes:
             print(f"note: {note}", file=sys.stderr)
     t = time.perf_counter()
-    pack = build_pack(spec, progress=not quiet)
+    pack = build_pack(spec, progress=_progress_mode(args))
     pack.save(out)
     if args.results_dat:
         from .io.particula import write_results_dat
@@ -280,6 +279,11 @@ def add_examples_parser(sub) -> None:
     p.set_defaults(handler=cmd_examples)
 
 
+def _progress_mode(args: argparse.Namespace) -> bool | str:
+    """False with --quiet, 'always' with --progress, else True (a bar when stderr is a terminal)."""
+    return False if args.quiet else "always" if args.progress else True
+
+
 def _spec_arguments(p, what: str) -> None:
     """SPEC's companions shared by run and sweep: --seed, --set, --out, --quiet."""
     p.add_argument("--seed", type=argtypes.seed, help="override the spec's seed, an integer in [0, 2**63 - 1] "
@@ -288,6 +292,8 @@ def _spec_arguments(p, what: str) -> None:
                    help="override one spec field, dotted path = TOML value, e.g. grain_count=500 or "
                         "layers.0.groups.0.friction=0.3 (repeatable; SI units: m, kg, s, Pa)")
     p.add_argument("--quiet", action="store_true", help=f"print nothing but errors (no progress, no {what})")
+    p.add_argument("--progress", action="store_true", help="draw the progress bar on stderr even when it is not a "
+                   "terminal (default: only on a terminal)")
 
 
 def add_run_parser(sub) -> None:
@@ -384,7 +390,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     if args.packs:
         check_output_folder("--packs", args.packs)
     table = sweep(spec, parameter, values, realizations=args.realizations, backend=args.backend,
-                  workers=args.workers, scheduler=args.scheduler, out_dir=args.packs, wall_band=args.wall_band)
+                  workers=args.workers, scheduler=args.scheduler, out_dir=args.packs, wall_band=args.wall_band,
+                  progress=_progress_mode(args))
     table.save(out)
     if not args.quiet:
         print(table.format())

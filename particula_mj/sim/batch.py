@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 import os
+import sys
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -105,8 +106,29 @@ def realization_specs(spec: PackSpec, n: int) -> list[PackSpec]:
     return [spec.with_value("seed", realization_seed(spec.seed, k)) for k in range(n)]
 
 
+def _realization_bar(total: int, progress: bool | str, backend: str):
+    """A tqdm bar over finished realizations (ETA from the rate so far), or None."""
+    from .settle import show_progress
+
+    if not show_progress(progress):
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit="pack", desc=f"realizations ({backend})", file=sys.stderr, smoothing=0)
+
+
+def _gather_in_order(futures: list, completed, bar) -> list:
+    """Results of ``futures`` in input order, ticking ``bar`` as each one finishes."""
+    for future in completed(futures):
+        future.result()  # raises the first failure as soon as it is known
+        if bar is not None:
+            bar.update(1)
+    return [f.result() for f in futures]
+
+
 def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | None = None,
-              scheduler: str | None = None, out_dir: str | None = None, wall_band: float = 4.0) -> list[Summary]:
+              scheduler: str | None = None, out_dir: str | None = None, wall_band: float = 4.0,
+              progress: bool | str = False) -> list[Summary]:
     """Build every spec on a backend; results in input order.
 
     Args:
@@ -116,35 +138,52 @@ def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | No
         scheduler: dask scheduler address; default: a LocalCluster on this machine.
         out_dir: folder to write the packs to (None: not written).
         wall_band: interior band for the summaries, mean diameters.
+        progress: a bar of finished realizations with an ETA on stderr (cpu and dask): True
+            on a terminal only, 'always' also into a pipe or file.
     """
     if backend not in BACKENDS:
         raise SpecError("backend", backend, "must be one of " + ", ".join(BACKENDS))
     if out_dir:
         Path(out_dir).mkdir(parents=True, exist_ok=True)
     workers = workers or os.cpu_count() or 1
-    if backend == "cpu":
-        if workers == 1 or len(specs) == 1:
-            return [build_one(s, out_dir, wall_band) for s in specs]
-        import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor
+    bar = _realization_bar(len(specs), progress, backend) if backend != "mjx" else None
+    try:
+        if backend == "cpu":
+            if workers == 1 or len(specs) == 1:
+                out = []
+                for s in specs:
+                    out.append(build_one(s, out_dir, wall_band))
+                    if bar is not None:
+                        bar.update(1)
+                return out
+            import multiprocessing as mp
+            from concurrent.futures import ProcessPoolExecutor, as_completed
 
-        with ProcessPoolExecutor(max_workers=min(workers, len(specs)), mp_context=mp.get_context("spawn")) as ex:
-            return list(ex.map(build_one, specs, [out_dir] * len(specs), [wall_band] * len(specs)))
-    if backend == "dask":
-        from dask.distributed import Client, LocalCluster
+            with ProcessPoolExecutor(max_workers=min(workers, len(specs)), mp_context=mp.get_context("spawn")) as ex:
+                futures = [ex.submit(build_one, s, out_dir, wall_band) for s in specs]
+                try:
+                    return _gather_in_order(futures, as_completed, bar)
+                except BaseException:
+                    ex.shutdown(wait=True, cancel_futures=True)  # no new realization after a failure
+                    raise
+        if backend == "dask":
+            from dask.distributed import Client, LocalCluster, as_completed
 
-        cluster = None
-        if scheduler is None:
-            cluster = LocalCluster(n_workers=min(workers, len(specs)), threads_per_worker=1, processes=True,
-                                   dashboard_address=None)
-        client = Client(scheduler or cluster)
-        try:
-            futures = client.map(build_one, specs, [out_dir] * len(specs), [wall_band] * len(specs), pure=False)
-            return client.gather(futures)
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+            cluster = None
+            if scheduler is None:
+                cluster = LocalCluster(n_workers=min(workers, len(specs)), threads_per_worker=1, processes=True,
+                                       dashboard_address=None)
+            client = Client(scheduler or cluster)
+            try:
+                futures = client.map(build_one, specs, [out_dir] * len(specs), [wall_band] * len(specs), pure=False)
+                return _gather_in_order(futures, as_completed, bar)
+            finally:
+                client.close()
+                if cluster is not None:
+                    cluster.close()
+    finally:
+        if bar is not None:
+            bar.close()
     from .mjx.pour import run_specs_mjx  # noqa: PLC0415  (GPU path, optional)
 
     return run_specs_mjx(specs, out_dir=out_dir, wall_band=wall_band)

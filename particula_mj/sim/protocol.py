@@ -66,12 +66,13 @@ def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.rando
     return diag
 
 
-def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
+def build_pack(spec: PackSpec, progress: bool | str = False) -> Pack:
     """Build the pack described by ``spec`` with MuJoCo on the CPU.
 
     Args:
         spec: the pack spec.
-        progress: show a progress bar (only on a terminal).
+        progress: show a progress bar on stderr: True on a terminal only, 'always' also into
+            a pipe or file (see :class:`~particula_mj.sim.settle.Progress`).
 
     Returns:
         The settled pack, with contacts and provenance (timings in ``provenance['wall_time']``).

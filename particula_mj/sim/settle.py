@@ -4,11 +4,13 @@ A tick is :data:`TICK_SECONDS` of simulated time (whole timesteps, :func:`tick_s
 rest test: every live (released, not cemented) grain slower than ``solver.settle_speed`` at
 :data:`SETTLE_CHECKS` tick ends in a row, and at least ``min_time`` s simulated. A phase may
 add its own condition (the lid: still) and hooks before and after each tick (shaking, the lid's
-force ramp, a penetration record). :class:`Progress` is the optional terminal bar.
+force ramp, a penetration record). :class:`Progress` is the optional terminal bar: released
+grains while pouring, the fastest grain against the settle speed while settling.
 """
 
 from __future__ import annotations
 
+import math
 import sys
 from dataclasses import dataclass
 from typing import Callable
@@ -23,26 +25,58 @@ SETTLE_CHECKS = 3
 """Consecutive checks below the settle speed that count as 'at rest'."""
 
 
+def show_progress(progress: bool | str) -> bool:
+    """Whether to draw a bar: ``True`` on a terminal only, ``'always'`` also into a pipe or file."""
+    return progress == "always" or (progress is True and sys.stderr.isatty())
+
+
 @dataclass
 class Progress:
-    """A tqdm bar over released grains (silent when disabled or not on a terminal)."""
+    """The terminal bar of a build, on stderr (see :func:`show_progress`).
+
+    While grains are released it counts released grains against the total; while a phase
+    settles it shows how far the fastest grain has come down towards the settle speed, on a
+    log scale from the first speed of the phase (0 %) to the settle speed (100 %), with both
+    speeds in m/s.
+    """
 
     total: int
-    enabled: bool
+    enabled: bool | str
 
     def __post_init__(self):
         self.bar = None
-        if self.enabled and sys.stderr.isatty():
+        self._settling: tuple[str, float] | None = None  # (phase, fastest speed when it began)
+        if show_progress(self.enabled):
             from tqdm import tqdm
 
             self.bar = tqdm(total=self.total, unit="grain", desc="pouring", leave=False, file=sys.stderr)
 
     def update(self, released: int, sim_time: float, energy: float, phase: str) -> None:
+        """Grains released so far (pour), or a phase without a settle speed (shaking)."""
         if self.bar is not None:
+            self._settling = None
+            self.bar.total, self.bar.bar_format = self.total, None
             self.bar.n = released
             self.bar.set_description(phase)
             self.bar.set_postfix_str(f"t={sim_time:.2f}s KE={energy:.2e}J", refresh=False)
             self.bar.refresh()
+
+    def settling(self, phase: str, max_speed: float, settle_speed: float, sim_time: float) -> None:
+        """The fastest live grain against the settle speed, m/s."""
+        if self.bar is None:
+            return
+        self.bar.set_description(f"{phase}: settling", refresh=False)
+        self.bar.set_postfix_str(f"fastest {max_speed:.3g} m/s, settle {settle_speed:.3g} m/s, t={sim_time:.2f}s",
+                                 refresh=False)
+        if self._settling is None or self._settling[0] != phase:
+            self._settling = (phase, max(max_speed, settle_speed))
+            self.bar.bar_format = "{l_bar}{bar}| {elapsed}{postfix}"
+            self.bar.reset(total=100)
+        start = self._settling[1]
+        done = 1.0 if max_speed <= settle_speed or start <= settle_speed else \
+            math.log(start / max_speed) / math.log(start / settle_speed)
+        self.bar.n = int(round(100 * min(max(done, 0.0), 1.0)))
+        self.bar.refresh()
 
     def close(self) -> None:
         if self.bar is not None:
@@ -107,7 +141,8 @@ def settle(sim: Simulation, min_time: float, max_time: float, label: str, progre
         vmax = float(sim.speeds(live).max()) if len(live) else 0.0
         calm = calm + 1 if vmax < sim.opts.settle_speed and (still is None or still()) else 0
         elapsed = sim.data.time - t0
-        report(sim, progress, label)
+        if progress is not None:
+            progress.settling(label, vmax, sim.opts.settle_speed, sim.data.time)
         if calm >= SETTLE_CHECKS and elapsed >= min_time:
             return Settled(True, elapsed, vmax)
         if elapsed > max_time:
