@@ -57,14 +57,15 @@ def container_surface(pack, segments: int = 64) -> tuple[np.ndarray, np.ndarray,
     Returns:
         (vertices (v, 3) m, faces (f, 3) int, part (f,) int: CONTAINER_FLOOR / _WALL / _LID).
     """
+    from ..container import half_extent, is_round
+
     c = pack.container
     height = float(c.size[2])
-    if c.kind == "cylinder":
-        r = c.size[0] / 2.0
+    hx, hy = half_extent(c)
+    if is_round(c):
         t = np.linspace(0.0, 2.0 * np.pi, segments, endpoint=False)
-        ring = np.column_stack([r * np.cos(t), r * np.sin(t)])
+        ring = np.column_stack([hx * np.cos(t), hy * np.sin(t)])
     else:
-        hx, hy = c.size[0] / 2.0, c.size[1] / 2.0
         ring = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
     n = len(ring)
     verts, faces, part = [], [], []
