@@ -219,3 +219,19 @@ def test_docs_table_is_current():
     text = DOCS.read_text()
     assert mapping_markdown() in text, "regenerate the table in docs/particula.md from mapping_markdown()"
     assert re.search(r"length_scale", text)
+
+
+@pytest.mark.parametrize("kind, scale", [("Cube", "[1 1 1]"), ("Cube", "[1 2 0.5]"), ("DeformedCube", "[1 1 1]")])
+def test_cube_grains_are_planned(tmp_path, kind, scale):
+    """Particula 'Type = Cube' grains failed while planning (the curvature histogram of flat
+    faces); planning computes every unit shape's metrics, without simulating."""
+    from particula_mj.plan.population import plan_population
+
+    path = _variant(tmp_path, "Parameters_01_HelloWorld.txt", {"Bed 1 Grain 1 Type": kind, "Bed 1 Grain 1 Scale": scale})
+    spec = read_parameters(path).with_value("grain_count", 12)
+    if kind == "Cube":  # Particula [x y z] -> our (x, z, y)
+        x, y, z = (float(v) for v in scale.strip("[]").split())
+        assert spec.layers[0].groups[0].shape.box_ratios == (x, z, y)
+    pop = plan_population(spec)
+    assert {g.kind for g in pop.shapes} == {"box" if kind == "Cube" else "deformed_cube"}
+    assert pop.n == 12 and (pop.shape_volume > 0).all()
