@@ -12,6 +12,7 @@ import shutil
 from importlib import resources
 from pathlib import Path
 
+from .io._atomic import atomic_path
 from .spec import SpecError
 
 EXAMPLES = {
@@ -52,7 +53,9 @@ def copy_examples(folder: str | Path) -> list[Path]:
     (dest / "PDFs").mkdir(parents=True, exist_ok=True)
     written = []
     for rel in [*EXAMPLES.values(), "ORIGIN.md", *(f"PDFs/{p.name}" for p in sorted((src / "PDFs").glob("*.txt")))]:
-        written.append(Path(shutil.copyfile(src / rel, dest / rel)))
+        with atomic_path(dest / rel) as tmp:
+            shutil.copyfile(src / rel, tmp)
+        written.append(dest / rel)
     return written
 
 

@@ -12,7 +12,7 @@ from particula_mj.cli import main
 from particula_mj.commands import _describe
 from particula_mj.examples import EXAMPLES as EXAMPLE_FILES
 from particula_mj.io.hdf5 import SCHEMA_VERSION
-from particula_mj.particula_compat import read_parameters
+from particula_mj.io.particula import read_parameters
 from particula_mj.pack import Pack
 from particula_mj.examples import examples_dir
 

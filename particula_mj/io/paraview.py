@@ -25,6 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ._atomic import atomic_path
+
 VTK_FORMATS = ("vtu", "vtk")
 CONTAINER_FLOOR, CONTAINER_WALL, CONTAINER_LID = 0, 1, 2
 
@@ -115,8 +117,10 @@ def export_vtk(pack, path: str | Path, geometry: str = "surface", include_inacti
     out_container = container_path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fmt = path.suffix.lower().lstrip(".")
-    meshio.write(path, meshio.Mesh(v, [("triangle", faces)], cell_data=data), file_format=fmt)
-    meshio.write(out_container, meshio.Mesh(cv, [("triangle", cf)], cell_data={"part": [part]}), file_format=fmt)
+    with atomic_path(path) as tmp:
+        meshio.write(tmp, meshio.Mesh(v, [("triangle", faces)], cell_data=data), file_format=fmt)
+    with atomic_path(out_container) as tmp:
+        meshio.write(tmp, meshio.Mesh(cv, [("triangle", cf)], cell_data={"part": [part]}), file_format=fmt)
     return [path, out_container]
 
 
