@@ -86,6 +86,9 @@ OUTPUT_ERRORS = [
     (["convert", str(example_path("helloworld")), "/proc/x.toml"], "TOML = '/proc/x.toml': cannot write into folder"),
     (["grain", "--out", "/proc/g.stl"], "--out = '/proc/g.stl': cannot write into folder '/proc'"),
     (["examples", "--copy", "afile"], "--copy = 'afile': is a file, not a folder"),
+    (["render", "missing.h5", "--out", "/proc/p.png"], "--out = '/proc/p.png': cannot write into folder '/proc'"),
+    (["render", "missing.h5", "--out", "nodir/p.png"], "folder 'nodir' does not exist"),
+    (["export", "missing.h5", "mesh", "--out", "dir.h5"], "must end in .stl or .ply or .obj or .vtu or .vtk"),
 ]
 
 
@@ -110,6 +113,7 @@ ARGUMENT_ERRORS = [
     (["analyze", "p.h5", "--voxels-per-diameter", "nan"], "must be a finite number"),
     (["export", "p.h5", "voxels", "--out", "v.npy", "--voxel-size", "-1"], "argument --voxel-size"),
     (["grain", "--count", "0"], "argument --count: '0' must be an integer >= 1"),
+    (["render", "p.h5", "--width", "0"], "argument --width: '0' must be an integer >= 1"),
     (["grain", "--diameter", "inf"], "argument --diameter: 'inf' must be a finite number"),
     (["grain", "--shape", "box", "--box-ratios", "1", "1", "inf"], "box_ratios = (1.0, 1.0, inf): must be three finite"),
 ]
@@ -148,3 +152,25 @@ def test_console_script_prints_one_line(tmp_path):
     assert proc.stderr.strip().splitlines() == [
         "particula-mj: error: layers.5.name = 'x': layers has 1 item(s): index it with 0 to 0"]
     assert proc.stdout == "" and list(tmp_path.iterdir()) == []
+
+
+def test_every_argument_is_explained_with_its_default():
+    """--help of every subcommand: each argument has a help text, and one with a default
+    value (other than off/None) names it."""
+    import argparse
+
+    from particula_mj.cli import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    missing = []
+    for name, command in sub.choices.items():
+        for action in command._actions:
+            if isinstance(action, argparse._HelpAction):
+                continue
+            text = action.help or ""
+            if not text:
+                missing.append(f"{name} {action.dest}: no help")
+            elif action.default not in (None, False, argparse.SUPPRESS) and "default" not in text:
+                missing.append(f"{name} {action.dest}: default {action.default!r} not named")
+    assert missing == []
