@@ -37,11 +37,6 @@ def _nonnegative(name: str, value: float) -> None:
     _require(name, value, _is_number(value) and value >= 0, "must be a finite number >= 0")
 
 
-def _fraction(name: str, value: float, low_open: bool = False) -> None:
-    ok = isinstance(value, (int, float)) and (0 < value <= 1 if low_open else 0 <= value <= 1)
-    _require(name, value, ok, "must be in (0, 1]" if low_open else "must be in [0, 1]")
-
-
 def _is_number(value: Any) -> bool:
     """A finite real number (bools are not numbers here)."""
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
@@ -429,8 +424,8 @@ class SolverSettings:
                   and all(_is_number(x) for x in self.solimp))
             _require("solimp", self.solimp, ok and 0 < self.solimp[0] <= self.solimp[1] < 1 and self.solimp[2] > 0,
                      "must be three numbers (dmin, dmax, width [m]) with 0 < dmin <= dmax < 1, width > 0")
-        _positive("sleep_tolerance", self.sleep_tolerance, allow_none=True)
-        _positive("settle_speed", self.settle_speed, allow_none=True)
+        for name in ("sleep_tolerance", "settle_speed"):
+            _positive(name, getattr(self, name), allow_none=True)
         _positive("max_layer_time", self.max_layer_time)
         _positive("deposition_rate", self.deposition_rate, allow_none=True)
         _positive("drop_height", self.drop_height)
