@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 import os
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,7 +29,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from ..analysis.summary import Summary, summarize
-from ..spec import PackSpec, SpecError
+from ..spec import PackSpec, SpecError, parse_value
 
 BACKENDS = ("cpu", "dask", "mjx")
 METRICS = ("porosity_bulk", "porosity_interior", "coordination_mean", "max_penetration_over_d", "wall_time")
@@ -60,8 +61,29 @@ def realization_specs(spec: PackSpec, n: int) -> list[PackSpec]:
     return [spec.with_value("seed", realization_seed(spec.seed, k)) for k in range(n)]
 
 
+def _realization_bar(total: int, progress: bool | str, backend: str):
+    """A tqdm bar over finished realizations (ETA from the rate so far), or None."""
+    from .settle import show_progress
+
+    if not show_progress(progress):
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit="pack", desc=f"realizations ({backend})", file=sys.stderr, smoothing=0)
+
+
+def _gather_in_order(futures: list, completed, bar) -> list:
+    """Results of ``futures`` in input order, ticking ``bar`` as each one finishes."""
+    for future in completed(futures):
+        future.result()  # raises the first failure as soon as it is known
+        if bar is not None:
+            bar.update(1)
+    return [f.result() for f in futures]
+
+
 def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | None = None,
-              scheduler: str | None = None, out_dir: str | None = None, wall_band: float = 4.0) -> list[Summary]:
+              scheduler: str | None = None, out_dir: str | None = None, wall_band: float = 4.0,
+              progress: bool | str = False) -> list[Summary]:
     """Build every spec on a backend; results in input order.
 
     Args:
@@ -71,35 +93,52 @@ def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | No
         scheduler: dask scheduler address; default: a LocalCluster on this machine.
         out_dir: folder to write the packs to (None: not written).
         wall_band: interior band for the summaries, mean diameters.
+        progress: a bar of finished realizations with an ETA on stderr (cpu and dask): True
+            on a terminal only, 'always' also into a pipe or file.
     """
     if backend not in BACKENDS:
         raise SpecError("backend", backend, "must be one of " + ", ".join(BACKENDS))
     if out_dir:
         Path(out_dir).mkdir(parents=True, exist_ok=True)
     workers = workers or os.cpu_count() or 1
-    if backend == "cpu":
-        if workers == 1 or len(specs) == 1:
-            return [build_one(s, out_dir, wall_band) for s in specs]
-        import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor
+    bar = _realization_bar(len(specs), progress, backend) if backend != "mjx" else None
+    try:
+        if backend == "cpu":
+            if workers == 1 or len(specs) == 1:
+                out = []
+                for s in specs:
+                    out.append(build_one(s, out_dir, wall_band))
+                    if bar is not None:
+                        bar.update(1)
+                return out
+            import multiprocessing as mp
+            from concurrent.futures import ProcessPoolExecutor, as_completed
 
-        with ProcessPoolExecutor(max_workers=min(workers, len(specs)), mp_context=mp.get_context("spawn")) as ex:
-            return list(ex.map(build_one, specs, [out_dir] * len(specs), [wall_band] * len(specs)))
-    if backend == "dask":
-        from dask.distributed import Client, LocalCluster
+            with ProcessPoolExecutor(max_workers=min(workers, len(specs)), mp_context=mp.get_context("spawn")) as ex:
+                futures = [ex.submit(build_one, s, out_dir, wall_band) for s in specs]
+                try:
+                    return _gather_in_order(futures, as_completed, bar)
+                except BaseException:
+                    ex.shutdown(wait=True, cancel_futures=True)  # no new realization after a failure
+                    raise
+        if backend == "dask":
+            from dask.distributed import Client, LocalCluster, as_completed
 
-        cluster = None
-        if scheduler is None:
-            cluster = LocalCluster(n_workers=min(workers, len(specs)), threads_per_worker=1, processes=True,
-                                   dashboard_address=None)
-        client = Client(scheduler or cluster)
-        try:
-            futures = client.map(build_one, specs, [out_dir] * len(specs), [wall_band] * len(specs), pure=False)
-            return client.gather(futures)
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+            cluster = None
+            if scheduler is None:
+                cluster = LocalCluster(n_workers=min(workers, len(specs)), threads_per_worker=1, processes=True,
+                                       dashboard_address=None)
+            client = Client(scheduler or cluster)
+            try:
+                futures = client.map(build_one, specs, [out_dir] * len(specs), [wall_band] * len(specs), pure=False)
+                return _gather_in_order(futures, as_completed, bar)
+            finally:
+                client.close()
+                if cluster is not None:
+                    cluster.close()
+    finally:
+        if bar is not None:
+            bar.close()
     from .mjx.pour import run_specs_mjx  # noqa: PLC0415  (GPU path, optional)
 
     return run_specs_mjx(specs, out_dir=out_dir, wall_band=wall_band)
@@ -151,6 +190,38 @@ class SweepTable:
                             f"{m}_ci95": float(s["ci95"][i])})
             rows.append(row)
         return rows
+
+    def to_dataframe(self, per_realization: bool = False):
+        """The sweep as a pandas DataFrame.
+
+        Args:
+            per_realization: one row per (value, realization) with its seed and every metric;
+                default one row per value with ``<metric>_mean``, ``_std``, ``_ci95`` (95 %
+                Student-t half-width) and ``_n`` (finite realizations).
+
+        Returns:
+            The DataFrame; its first column is named after the swept parameter and holds the
+            values as numbers where they are numbers.
+        """
+        import pandas as pd
+
+        if per_realization:
+            n_values, n_real = self.seeds.shape
+            df = pd.DataFrame({
+                self.parameter: np.repeat(np.array(self.values, dtype=object), n_real),
+                "realization": np.tile(np.arange(n_real), n_values),
+                "seed": self.seeds.ravel(),
+                **{m: x.ravel() for m, x in self.raw.items()},
+            })
+        else:
+            cols: dict[str, Any] = {self.parameter: list(self.values)}
+            for m in self.raw:
+                for k, v in self.stats(m).items():
+                    cols[f"{m}_{'ci95' if k == 'ci95' else k}"] = v
+            df = pd.DataFrame(cols)
+        if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in self.values):
+            df[self.parameter] = pd.to_numeric(df[self.parameter])
+        return df
 
     def format(self) -> str:
         """A printable table of the porosity and coordination summaries."""
@@ -211,7 +282,8 @@ def sweep(spec: PackSpec, parameter: str, values: Sequence, realizations: int = 
     """
     if len(values) == 0:
         raise SpecError("values", values, "give at least one value")
-    grid = [[s.with_value(parameter, v if isinstance(v, str) else _toml(v)) for s in realization_specs(spec, realizations)]
+    values = tuple(parse_value(v) if isinstance(v, str) else v for v in values)  # "0.3" -> 0.3
+    grid = [[s.with_value(parameter, _toml(v) if isinstance(v, str) else v) for s in realization_specs(spec, realizations)]
             for v in values]
     t = time.perf_counter()
     flat = run_specs([s for row in grid for s in row], backend, **kwargs)
