@@ -81,6 +81,8 @@ def _add_grain_parser(sub) -> None:
     p.add_argument("--json", action="store_true", help="print metrics as JSON")
     p.add_argument("--out", metavar="FILE", help="write the mesh (.stl, .ply or .obj); with --count > 1 "
                    "a stem: FILE_000.stl, FILE_001.stl, ...")
+    p.add_argument("--geometry", choices=["collided", "surface"], default="collided",
+                   help="--out writes the solid MuJoCo collides (default) or the full-resolution surface")
     p.set_defaults(handler=_cmd_grain)
 
 
@@ -160,11 +162,14 @@ def _out_paths(out: str | None, count: int) -> list[Path | None]:
     return [path.with_name(f"{path.stem}_{i:03d}{path.suffix}") for i in range(count)]
 
 
-def _write_mesh(grain, path: Path) -> None:
+def _write_mesh(grain, path: Path, geometry: str) -> None:
     import trimesh
 
+    from particula_mj.grains.solid import collided_pieces
+
+    pieces = collided_pieces(grain) if geometry == "collided" else [(grain.vertices, grain.faces)]
     path.parent.mkdir(parents=True, exist_ok=True)
-    trimesh.Trimesh(vertices=grain.vertices, faces=grain.faces, process=False).export(str(path))
+    trimesh.util.concatenate([trimesh.Trimesh(v, f, process=False) for v, f in pieces]).export(str(path))
 
 
 def _grain_record(grain, metrics, seed: int, path: Path | None) -> dict:
@@ -181,14 +186,16 @@ def _grain_record(grain, metrics, seed: int, path: Path | None) -> dict:
 
 def _format_table(records: list[dict]) -> str:
     cols = [("seed", "seed", "{:d}"), ("volume", "volume [m3]", "{:.4e}"), ("area", "area [m2]", "{:.4e}"),
-            ("sphericity", "sphericity", "{:.4f}"), ("mean_curvature", "mean H [1/m]", "{:.4g}"),
+            ("sphericity", "sphericity", "{:.4f}"), ("surface_sphericity", "surface sph.", "{:.4f}"),
+            ("mean_curvature", "mean H [1/m]", "{:.4g}"),
             ("mean_curvature_normalized", "H*d/2", "{:.4f}"), ("equivalent_diameter", "d_eq [m]", "{:.4e}"),
             ("n_parts", "parts", "{:d}"), ("max_part_vertices", "hull verts", "{:d}")]
     rows = [[fmt.format(r[key]) for key, _, fmt in cols] for r in records]
     heads = [h for _, h, _ in cols]
     widths = [max(len(h), *(len(row[i]) for row in rows)) for i, h in enumerate(heads)]
     lines = [f"{records[0]['kind']} grains, target diameter {records[0]['diameter']:g} m "
-             f"({records[0]['sizing']} sizing)"]
+             f"({records[0]['sizing']} sizing)",
+             "volume, area, sphericity, d_eq: the solid MuJoCo collides; surface sph., H: the full-resolution surface"]
     lines.append("  ".join(h.rjust(w) for h, w in zip(heads, widths)))
     lines += ["  ".join(c.rjust(w) for c, w in zip(row, widths)) for row in rows]
     if len(records) == 1:
@@ -197,10 +204,11 @@ def _format_table(records: list[dict]) -> str:
         lines.append(f"principal axes [m]: {axes} (equal-inertia ellipsoid)")
         lines.append(f"convexity: {r['convexity']:.4f}; mesh: {r['n_vertices']} vertices, {r['n_faces']} faces")
     else:
-        sph = [r["sphericity"] for r in records]
-        mean = sum(sph) / len(sph)
-        std = math.sqrt(sum((s - mean) ** 2 for s in sph) / len(sph))
-        lines.append(f"sphericity: mean {mean:.4f}, std {std:.4f} over {len(records)} grains")
+        for key, name in (("sphericity", "sphericity"), ("surface_sphericity", "surface sphericity")):
+            sph = [r[key] for r in records]
+            mean = sum(sph) / len(sph)
+            std = math.sqrt(sum((s - mean) ** 2 for s in sph) / len(sph))
+            lines.append(f"{name}: mean {mean:.4f}, std {std:.4f} over {len(records)} grains")
     for r in records:
         if "mesh_file" in r:
             lines.append(f"wrote {r['mesh_file']}")
@@ -216,7 +224,7 @@ def _cmd_grain(args) -> int:
     for i in range(count):
         grain = make_grain(shape, diameter, seed + i)
         if paths[i] is not None:
-            _write_mesh(grain, paths[i])
+            _write_mesh(grain, paths[i], args.geometry)
         records.append(_grain_record(grain, grain_metrics(grain), seed + i, paths[i]))
     if args.json:
         payload = records[0] if count == 1 else {"count": count, "grains": records}

@@ -164,7 +164,7 @@ def cmd_export(args: argparse.Namespace) -> int:
     if args.what == "mesh":
         from .io.meshes import export_meshes
 
-        written = export_meshes(pack, out, per_grain=args.per_grain)
+        written = export_meshes(pack, out, per_grain=args.per_grain, geometry=args.geometry)
     elif args.what == "voxels":
         from .io.voxels import export_voxels
 
@@ -216,6 +216,10 @@ def add_export_parser(sub) -> None:
     p.add_argument("what", choices=["mesh", "voxels", "results-dat"])
     p.add_argument("--out", required=True, help="output file (.stl/.ply/.obj, .npy/.h5/.tif, .dat) or folder")
     p.add_argument("--per-grain", action="store_true", help="meshes: one file per grain into the folder --out")
+    p.add_argument("--geometry", choices=["collided", "surface", "collision"], default="collided",
+                   help="meshes: 'collided' (default) the solids MuJoCo simulated; 'surface' the "
+                        "full-resolution surface meshes (they reach beyond the simulated solids); "
+                        "'collision' the stored convex parts")
     p.add_argument("--voxels-per-diameter", type=float, default=10.0)
     p.add_argument("--voxel-size", type=float, help="voxel edge, m (overrides --voxels-per-diameter)")
     p.add_argument("--labels", action="store_true", help="voxels: write the label image (grain id per voxel)")

@@ -65,7 +65,7 @@ def test_primitive_metrics_are_analytic():
     m = metrics.grain_metrics(shapes.sphere(0.02, 2))
     assert m.analytic and m.sphericity == pytest.approx(1.0, abs=1e-12)
     assert m.volume == pytest.approx(4 / 3 * math.pi * 0.01**3, rel=1e-12)
-    assert m.mesh_volume == pytest.approx(m.volume * (1 - 0.0338), rel=1e-3)
+    assert m.surface_volume == pytest.approx(m.volume * (1 - 0.0338), rel=1e-3)
     assert m.equivalent_diameter == pytest.approx(0.02, rel=1e-12)
     np.testing.assert_allclose(m.principal_axes, 0.02, rtol=1e-12)
     cyl = metrics.grain_metrics(shapes.cylinder(1.0, 64))
@@ -77,12 +77,13 @@ def test_primitive_metrics_are_analytic():
 
 
 def test_sphericity_falls_with_perlin_amplitude():
-    """The paper's Figure 4 trend: mean Wadell sphericity over 10 seeds per amplitude falls
+    """The paper's Figure 4 trend: mean Wadell sphericity of the full-resolution surface over
+    10 seeds per amplitude falls
     monotonically as the Perlin amplitude rises (paper settings: frequency 3, octaves 3,
     lacunarity 0.5, persistence 0.5)."""
     means = []
     for amp in (0.0, 0.2, 0.4, 0.6, 0.8, 1.0):
-        sph = [metrics.grain_metrics(shapes.perlin_grain(amp, 3.0, 3, 0.5, 0.5, 3, seed)).sphericity
+        sph = [metrics.grain_metrics(shapes.perlin_grain(amp, 3.0, 3, 0.5, 0.5, 3, seed)).surface_sphericity
                for seed in range(10)]
         means.append(np.mean(sph))
     assert means[0] == pytest.approx(0.999, abs=1e-3)        # the 1280-face icosphere
@@ -160,12 +161,14 @@ def test_ellipsoid_principal_axes():
 def test_grain_metrics_fields_and_dict():
     g = shapes.perlin_grain(0.3, seed=1).scaled(0.005)
     m = metrics.grain_metrics(g)
-    assert not m.analytic and m.volume == m.mesh_volume
+    assert not m.analytic and m.volume == pytest.approx(metrics.volume(g.parts[0].vertices, g.parts[0].faces), rel=1e-12)
+    assert m.area == pytest.approx(metrics.surface_area(g.parts[0].vertices, g.parts[0].faces), rel=1e-12)
+    assert m.surface_volume == pytest.approx(metrics.volume(g.vertices, g.faces), rel=1e-12)
     assert m.equivalent_diameter == pytest.approx((6 * m.volume / math.pi) ** (1 / 3))
-    assert m.mean_curvature_normalized == pytest.approx(m.mean_curvature * m.equivalent_diameter / 2)
+    assert m.mean_curvature_normalized == pytest.approx(m.mean_curvature * m.surface_equivalent_diameter / 2)
     assert sum(m.curvature_histogram) == m.n_vertices == len(g.vertices)
     assert len(m.curvature_bin_edges) == len(m.curvature_histogram) + 1
-    assert 0.8 < m.parts_volume / m.volume <= 1.0
+    assert 0.8 < m.volume / m.surface_volume <= 1.0    # the capped hull lies inside the surface
     assert m.convexity == pytest.approx(1.0)
     d = m.to_dict()
     for key in ("volume", "area", "sphericity", "mean_curvature", "equivalent_diameter", "principal_axes",

@@ -11,6 +11,7 @@ from scipy.spatial import ConvexHull
 from particula_mj.grains import metrics, shapes
 from particula_mj.grains.grain import Grain
 from particula_mj.grains.hull import cap_hull, convex_hull
+from particula_mj.grains.solid import collided_solid
 from particula_mj.grains.noise import fbm
 from particula_mj.spec import GrainShape, SpecError
 
@@ -43,7 +44,8 @@ def _check_closed_outward(v, f):
 def test_every_grain_closed_centred_and_capped(grain):
     _check_closed_outward(grain.vertices, grain.faces)
     scale = np.abs(grain.vertices).max()
-    np.testing.assert_allclose(metrics.centroid(grain.vertices, grain.faces), 0.0, atol=1e-12 * scale)
+    # the origin is the centroid of the collided solid (the capped hull MuJoCo collides)
+    np.testing.assert_allclose(collided_solid(grain).centroid, 0.0, atol=1e-12 * scale)
     assert len(grain.parts) == 1
     part = grain.parts[0]
     _check_closed_outward(part.vertices, part.faces)
@@ -83,7 +85,8 @@ def test_primitives():
 def test_perlin_amplitude_zero_is_the_icosphere():
     g = shapes.perlin_grain(0.0, subdivisions=3, seed=1)
     assert len(g.vertices) == 642
-    np.testing.assert_allclose(np.linalg.norm(g.vertices, axis=1), 1.0, atol=1e-12)
+    surface_centre = metrics.centroid(g.vertices, g.faces)
+    np.testing.assert_allclose(np.linalg.norm(g.vertices - surface_centre, axis=1), 1.0, atol=1e-12)
     assert g.primitive is None and g.kind == "perlin"
 
 
@@ -106,7 +109,7 @@ def test_perlin_grain_is_the_hull_of_radially_displaced_icosphere():
     hv, hf = convex_hull(moved)
     expected = hv - metrics.centroid(hv, hf)
     key = lambda a: np.round(a, 12)[np.lexsort(np.round(a, 12).T)]   # noqa: E731
-    np.testing.assert_allclose(key(g.vertices), key(expected), atol=1e-12)
+    np.testing.assert_allclose(key(g.vertices - metrics.centroid(g.vertices, g.faces)), key(expected), atol=1e-12)
     r = np.linalg.norm(moved, axis=1)
     assert np.ptp(r) > 0.1 and r.max() <= 1 + amp * 1.5 and r.min() >= 1 - amp * 1.5
 
@@ -220,7 +223,7 @@ def test_shell_coacd_parts_union_volume(shell_grain):
     for p in g.parts:
         _check_closed_outward(p.vertices, p.faces)
     vol = metrics.volume(g.vertices, g.faces)
-    np.testing.assert_allclose(metrics.centroid(g.vertices, g.faces), 0.0, atol=1e-12)
+    np.testing.assert_allclose(collided_solid(g).centroid, 0.0, atol=1e-12)
     lo, hi = g.vertices.min(axis=0), g.vertices.max(axis=0)
     union = _union_volume(g.parts, lo, hi)
     # (the 64^3 voxel estimate is within 0.05 % on this mesh's convex hull; measured +3.3 %)
@@ -235,7 +238,10 @@ def test_shell_through_make_grain_sizes_all_parts(shell_grain, monkeypatch):
     f = g.params["scale"]
     assert len(g.parts) == len(shell_grain.parts)
     np.testing.assert_allclose(g.parts[0].vertices, shell_grain.parts[0].vertices * f)
-    assert metrics.volume(g.vertices, g.faces) == pytest.approx(np.pi * 0.01**3 / 6, rel=1e-9)
+    # the collided solid (the sum of the parts, as MuJoCo sums their masses) has the target volume
+    parts_volume = sum(metrics.volume(p.vertices, p.faces) for p in g.parts)
+    assert collided_solid(g).volume == pytest.approx(parts_volume, rel=1e-12)
+    assert parts_volume == pytest.approx(np.pi * 0.01**3 / 6, rel=1e-9)
 
 
 def test_missing_mesh_file(tmp_path):

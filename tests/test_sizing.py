@@ -31,8 +31,8 @@ def _primitives():
 def test_volume_mode(grain):
     g = size_grain(grain, D, "volume")
     target = math.pi * D**3 / 6
-    if grain.primitive is None:
-        assert metrics.volume(g.vertices, g.faces) == pytest.approx(target, rel=1e-9)
+    if grain.primitive is None:       # the collided solid (the capped hull) has the target volume
+        assert metrics.volume(g.parts[0].vertices, g.parts[0].faces) == pytest.approx(target, rel=1e-9)
     assert size_measures(g).volume == pytest.approx(target, rel=1e-9)
     assert metrics.grain_metrics(g).volume == pytest.approx(target, rel=1e-9)
     assert g.params["diameter"] == D and g.params["sizing"] == "volume"
@@ -41,11 +41,14 @@ def test_volume_mode(grain):
 @pytest.mark.parametrize("grain", _mesh_grains() + _primitives(), ids=lambda g: g.kind)
 def test_inside_sphere_mode(grain):
     g = size_grain(grain, D, "inside_sphere")
-    r = np.linalg.norm(g.vertices, axis=1)
-    assert r.max() == pytest.approx(D / 2, rel=1e-12)          # touches the sphere ...
-    assert np.all(r <= D / 2 * (1 + 1e-12))                     # ... and stays inside it
-    for p in g.parts:
-        assert np.all(np.linalg.norm(p.vertices, axis=1) <= D / 2 * (1 + 1e-12))
+    # the collided solid touches the sphere and stays inside it
+    outer = size_measures(g).circumradius
+    assert outer == pytest.approx(D / 2, rel=1e-12)
+    if grain.primitive is None:
+        r = np.linalg.norm(np.vstack([p.vertices for p in g.parts]), axis=1)
+        assert r.max() == pytest.approx(D / 2, rel=1e-12) and np.all(r <= D / 2 * (1 + 1e-12))
+    else:
+        assert np.all(np.linalg.norm(g.vertices, axis=1) <= D / 2 * (1 + 1e-12))   # mesh inscribed
 
 
 @pytest.mark.parametrize("grain", _mesh_grains() + _primitives(), ids=lambda g: g.kind)
@@ -53,7 +56,7 @@ def test_contains_sphere_mode(grain):
     g = size_grain(grain, D, "contains_sphere")
     assert np.all(np.linalg.norm(g.vertices, axis=1) >= D / 2 * (1 - 1e-12))
     if grain.primitive is None:
-        _, offsets = hull_planes(g.vertices)
+        _, offsets = hull_planes(g.parts[0].vertices)       # the collided solid
         distances = -offsets
         assert distances.min() == pytest.approx(D / 2, rel=1e-12)   # the sphere touches a face
         assert np.all(distances >= D / 2 * (1 - 1e-12))             # and is inside every face plane
@@ -90,7 +93,7 @@ def test_make_grain_applies_sizing_and_scales_parts():
     f = g.params["scale"]
     np.testing.assert_allclose(g.vertices, raw.vertices * f, rtol=1e-14)
     np.testing.assert_allclose(g.parts[0].vertices, raw.parts[0].vertices * f, rtol=1e-14)
-    assert np.linalg.norm(g.vertices, axis=1).max() == pytest.approx(D / 2, rel=1e-12)
+    assert np.linalg.norm(g.parts[0].vertices, axis=1).max() == pytest.approx(D / 2, rel=1e-12)
     assert not g.vertices.flags.writeable and not g.parts[0].vertices.flags.writeable
 
 

@@ -32,6 +32,7 @@ from particula_mj.grains.shapes import (
     perlin_grain,
     sphere,
 )
+from particula_mj.grains.solid import CollidedSolid, collided_solid
 from particula_mj.grains.sizing import SizeMeasures, scale_factor, size_grain, size_measures
 
 __all__ = [
@@ -41,6 +42,7 @@ __all__ = [
     "size_grain", "scale_factor", "size_measures", "SizeMeasures",
     "GrainMetrics", "grain_metrics", "volume", "surface_area", "centroid", "sphericity",
     "equivalent_diameter", "mean_curvature", "principal_axes", "inertia_tensor",
+    "CollidedSolid", "collided_solid",
     "fbm", "perlin", "permutation",
     "convex_hull", "convex_part", "cap_hull", "hull_planes",
 ]

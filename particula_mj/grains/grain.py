@@ -3,14 +3,17 @@
 Every shape generator in :mod:`particula_mj.grains.shapes` returns a :class:`Grain`. A grain
 carries two geometries:
 
-* ``vertices``/``faces``: the full-resolution closed surface used for metrics and export;
 * ``parts``: the convex pieces MuJoCo collides (a convex grain has one part, a CoACD-split
-  grain several), each capped to ``max_hull_vertices`` for simulation.
+  grain several), each capped to ``max_hull_vertices``: with ``primitive``, the **collided
+  solid**, which sizing, every reported measure and the default exports describe
+  (:mod:`particula_mj.grains.solid`);
+* ``vertices``/``faces``: the full-resolution closed surface, for the surface shape
+  metrics (``surface_*``, curvature) and for surface exports on request.
 
 Shapes that MuJoCo has as an exact primitive (sphere, ellipsoid, box, cylinder) also carry
 ``primitive`` so the scene builder can use the cheaper analytic geom.
 
-The grain frame has its origin at the solid's centroid. Lengths are in metres.
+The grain frame has its origin at the collided solid's centroid. Lengths are in metres.
 """
 
 from __future__ import annotations
@@ -42,7 +45,7 @@ class Grain:
     Attributes:
         kind: shape name ('sphere', 'ellipsoid', 'box', 'cylinder', 'perlin',
             'deformed_cube', 'mesh').
-        vertices: (n, 3) float, full-resolution surface, metres, centroid at the origin.
+        vertices: (n, 3) float, full-resolution surface, metres, grain frame.
         faces: (m, 3) int, outward-oriented triangles.
         parts: convex parts for collision (capped hulls), same frame.
         primitive: ``(geom_type, size)`` when the shape is an exact MuJoCo primitive, e.g.

@@ -1,19 +1,21 @@
-"""Shape metrics of a closed triangle mesh: volume, area, sphericity, curvature, inertia.
+"""Shape metrics of a grain: sphericity, curvature, and everything :func:`grain_metrics` reports.
 
-All functions take a closed, outward-oriented triangle mesh as arrays (``vertices`` (n, 3)
-float in metres, ``faces`` (m, 3) int) and return plain numbers or arrays. Solid integrals
-(volume, centroid, second moments) use the divergence theorem over the tetrahedra that each
-face spans with the origin, so they are exact for the polyhedron.
+The functions take a closed, outward-oriented triangle mesh as arrays (``vertices`` (n, 3)
+float in metres, ``faces`` (m, 3) int) and return plain numbers or arrays. The exact solid
+integrals (volume, area, centroid, second moments, principal axes, MuJoCo primitives) live
+in :mod:`particula_mj.grains.solid` and are re-exported here.
 
 :func:`grain_metrics` gathers everything for one :class:`~particula_mj.grains.grain.Grain`
-into a frozen :class:`GrainMetrics`. They describe the solid that is simulated: for the
-exact MuJoCo primitives (``grain.primitive`` set: sphere, ellipsoid, box, cylinder) volume,
-area, sphericity, inertia and principal axes are analytic (:func:`primitive_solid`), because
-the primitive's mesh is only its inscribed polyhedron (a 1280-face sphere mesh has 0.86 %
-less volume than the sphere); the mesh values are kept as ``mesh_volume``/``mesh_area``.
-Mean curvature always comes from the full-resolution mesh. Other grains are measured on
-their full-resolution mesh (``grain.vertices``/``grain.faces``), not on the capped
-collision hulls.
+into a frozen :class:`GrainMetrics`. Two geometries, named apart:
+
+* the **collided solid** (:func:`~particula_mj.grains.solid.collided_solid`: the exact
+  primitive, or the union of the capped convex hulls MuJoCo collides) gives ``volume``,
+  ``area``, ``sphericity``, ``equivalent_diameter``, ``principal_axes``, ``inertia``: what is
+  simulated, and what a pack reports per grain;
+* the **full-resolution surface** (``grain.vertices``/``grain.faces``) gives the
+  ``surface_*`` fields, the mean curvature and the convexity: the shape study of Al Ibrahim
+  et al. (2019, Figs. 3-4) is about this surface (the curvature of a capped hull sits on its
+  edges and means nothing).
 """
 
 from __future__ import annotations
@@ -22,141 +24,19 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.special import elliprg
 
 from particula_mj.grains.grain import Grain
-
-# Second moment of a uniform solid ellipsoid: integral of x^2 dV = V a^2 / 5.
-_ELLIPSOID_MOMENT = 5.0
-
-
-def _corners(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    v = np.asarray(vertices, dtype=float)
-    f = np.asarray(faces, dtype=np.int64)
-    return v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
-
-
-def face_areas(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Triangle areas, (m,) float, m^2."""
-    a, b, c = _corners(vertices, faces)
-    return 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
-
-
-def surface_area(vertices: np.ndarray, faces: np.ndarray) -> float:
-    """Total surface area, m^2."""
-    return float(face_areas(vertices, faces).sum())
-
-
-def volume(vertices: np.ndarray, faces: np.ndarray) -> float:
-    """Enclosed volume, m^3 (positive for an outward-oriented closed mesh)."""
-    a, b, c = _corners(vertices, faces)
-    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
-
-
-def centroid(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Centroid of the enclosed solid (uniform density), (3,) float, metres."""
-    a, b, c = _corners(vertices, faces)
-    det = np.einsum("ij,ij->i", a, np.cross(b, c))
-    vol = det.sum() / 6.0
-    if not abs(vol) > 0:
-        raise ValueError("mesh: encloses zero volume; a closed surface is required")
-    return (det[:, None] * (a + b + c)).sum(axis=0) / (24.0 * vol)
-
-
-def second_moment(vertices: np.ndarray, faces: np.ndarray, about: np.ndarray | None = None) -> np.ndarray:
-    """Second moment of volume ``integral of x x^T dV`` (unit density), (3, 3) float, m^5.
-
-    Args:
-        vertices: (n, 3) float, metres.
-        faces: (m, 3) int, outward-oriented.
-        about: (3,) point the moments are taken about; default the solid's centroid.
-
-    Returns:
-        (3, 3) symmetric matrix. Uses the simplex formula
-        ``integral = det/120 * (sum_i v_i v_i^T + s s^T)`` with ``s = v0 + v1 + v2`` per
-        origin-face tetrahedron.
-    """
-    v = np.asarray(vertices, dtype=float)
-    c = centroid(v, faces) if about is None else np.asarray(about, dtype=float)
-    a, b, d = _corners(v - c, faces)
-    det = np.einsum("ij,ij->i", a, np.cross(b, d))
-    s = a + b + d
-    outer = (np.einsum("ij,ik->ijk", a, a) + np.einsum("ij,ik->ijk", b, b)
-             + np.einsum("ij,ik->ijk", d, d) + np.einsum("ij,ik->ijk", s, s))
-    return np.einsum("i,ijk->jk", det, outer) / 120.0
-
-
-def inertia_tensor(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Inertia tensor about the centroid for unit density, (3, 3) float, kg m^2 per kg/m^3.
-
-    Multiply by the density (kg/m^3) to get kg m^2.
-    """
-    m2 = second_moment(vertices, faces)
-    return np.trace(m2) * np.eye(3) - m2
-
-
-def _principal(m2: np.ndarray, vol: float) -> tuple[np.ndarray, np.ndarray]:
-    """Descending equal-moment ellipsoid axis lengths and their directions (rows)."""
-    evals, evecs = np.linalg.eigh(m2)
-    order = np.argsort(evals)[::-1]
-    evals, dirs = np.clip(evals[order], 0.0, None), evecs[:, order].T
-    return 2.0 * np.sqrt(_ELLIPSOID_MOMENT * evals / vol), dirs
-
-
-def principal_axes(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Principal axes of the solid.
-
-    Returns:
-        ``(lengths, extents, directions)``:
-        lengths: (3,) float, metres, descending: full axis lengths ``2 a_i`` of the
-        ellipsoid with the same volume-normalised second moments (``a_i = sqrt(5 l_i / V)``
-        with ``l_i`` the eigenvalues of the central second-moment matrix);
-        extents: (3,) float, metres: caliper extents (max - min of the vertices'
-        projections) along the same directions;
-        directions: (3, 3) float, unit principal directions as rows, in the same order.
-    """
-    v = np.asarray(vertices, dtype=float)
-    vol = volume(v, faces)
-    lengths, dirs = _principal(second_moment(v, faces), vol)
-    proj = (v - centroid(v, faces)) @ dirs.T
-    extents = proj.max(axis=0) - proj.min(axis=0)
-    return lengths, extents, dirs
-
-
-def primitive_solid(geom_type: str, size: tuple[float, ...]) -> dict:
-    """Exact solid measures of a centred, axis-aligned MuJoCo primitive.
-
-    Args:
-        geom_type: 'sphere', 'ellipsoid', 'box' or 'cylinder' (axis z).
-        size: MuJoCo size: (r,), (a, b, c), half-sizes (hx, hy, hz), (r, half_height).
-
-    Returns:
-        dict with ``volume`` (m^3), ``area`` (m^2; the ellipsoid's through Carlson's
-        R_G: ``4 pi a b c R_G(a^-2, b^-2, c^-2)``), ``second_moment`` ((3, 3) diagonal,
-        ``integral x x^T dV``, m^5) and ``extents`` ((3,) per-axis lengths, m).
-    """
-    s = [float(x) for x in size]
-    if geom_type == "sphere":
-        r = s[0]
-        vol, area = 4.0 / 3.0 * math.pi * r ** 3, 4.0 * math.pi * r ** 2
-        m2, ext = [vol * r * r / 5.0] * 3, [2 * r] * 3
-    elif geom_type == "ellipsoid":
-        a, b, c = s
-        vol = 4.0 / 3.0 * math.pi * a * b * c
-        area = 4.0 * math.pi * a * b * c * float(elliprg(a ** -2, b ** -2, c ** -2))
-        m2, ext = [vol * x * x / 5.0 for x in s], [2 * x for x in s]
-    elif geom_type == "box":
-        hx, hy, hz = s
-        vol, area = 8.0 * hx * hy * hz, 8.0 * (hx * hy + hy * hz + hz * hx)
-        m2, ext = [vol * x * x / 3.0 for x in s], [2 * x for x in s]
-    elif geom_type == "cylinder":
-        r, hh = s
-        vol = 2.0 * math.pi * r * r * hh
-        area = 2.0 * math.pi * r * r + 4.0 * math.pi * r * hh
-        m2, ext = [vol * r * r / 4.0, vol * r * r / 4.0, vol * hh * hh / 3.0], [2 * r, 2 * r, 2 * hh]
-    else:
-        raise ValueError(f"primitive = {geom_type!r}: must be one of 'sphere', 'ellipsoid', 'box', 'cylinder'")
-    return {"volume": vol, "area": area, "second_moment": np.diag(m2), "extents": np.array(ext)}
+from particula_mj.grains.solid import (  # noqa: F401  (re-exported)
+    centroid,
+    collided_solid,
+    face_areas,
+    inertia_tensor,
+    primitive_solid,
+    principal_axes,
+    second_moment,
+    surface_area,
+    volume,
+)
 
 
 def sphericity(vol: float, area: float) -> float:
@@ -250,84 +130,75 @@ def mean_curvature(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray,
 
 @dataclass(frozen=True)
 class GrainMetrics:
-    """Shape metrics of one grain (full-resolution mesh).
+    """Shape metrics of one grain: its collided solid, and its full-resolution surface.
 
     Attributes:
-        volume: m^3.
-        area: surface area, m^2.
-        sphericity: Wadell sphericity pi^(1/3) (6V)^(2/3) / A.
-        equivalent_diameter: diameter of the equal-volume sphere, m.
-        mean_curvature: area-weighted mean of the vertex mean curvature, 1/m.
-        mean_curvature_normalized: ``mean_curvature * equivalent_diameter / 2``
-            (dimensionless; 1 for a sphere).
-        curvature_histogram: counts of vertices per bin of mean curvature.
-        curvature_bin_edges: bin edges, 1/m (len = counts + 1).
-        principal_axes: full axis lengths of the equal-second-moment ellipsoid, m,
-            descending (from the inertia tensor).
-        principal_extents: caliper extents along the same principal directions, m.
-        inertia: (3 x 3) inertia tensor about the centroid for unit density, m^5
-            (kg m^2 per kg/m^3), in the grain frame.
-        convexity: volume / volume of the convex hull of the vertices (1 if convex).
-        n_vertices: vertices of the full-resolution mesh.
-        n_faces: triangles of the full-resolution mesh.
+        volume: collided solid, m^3.
+        area: collided solid's surface area, m^2.
+        sphericity: Wadell sphericity of the collided solid, pi^(1/3) (6V)^(2/3) / A.
+        equivalent_diameter: diameter of the sphere of the collided volume, m.
+        principal_axes: full axis lengths of the collided solid's equal-second-moment
+            ellipsoid, m, descending.
+        principal_extents: caliper extents of the collided solid along those directions, m.
+        inertia: (3 x 3) collided solid's inertia tensor about its centroid for unit
+            density, m^5 (kg m^2 per kg/m^3), grain frame.
+        analytic: True when the collided solid is an exact MuJoCo primitive.
         n_parts: convex collision parts.
         max_part_vertices: largest vertex count among the collision parts.
-        parts_volume: summed volume of the convex collision parts, m^3 (overlaps counted
-            twice); ``parts_volume / mesh_volume`` shows what the hull cap keeps.
-        analytic: True when volume, area, sphericity, inertia and axes are the exact
-            primitive's (see :func:`primitive_solid`), False when from the mesh.
-        mesh_volume: volume of the full-resolution mesh, m^3.
-        mesh_area: area of the full-resolution mesh, m^2.
-        vertex_curvature: (n,) float mean curvature per vertex, 1/m (not in ``to_dict``
-            unless asked).
+        surface_volume: volume of the full-resolution surface mesh, m^3.
+        surface_area: area of the surface mesh, m^2.
+        surface_sphericity: Wadell sphericity of the surface mesh.
+        surface_equivalent_diameter: diameter of the sphere of the surface volume, m.
+        mean_curvature: area-weighted mean of the surface's vertex mean curvature, 1/m.
+        mean_curvature_normalized: ``mean_curvature * surface_equivalent_diameter / 2``
+            (dimensionless; 1 for a sphere).
+        curvature_histogram: counts of surface vertices per bin of mean curvature.
+        curvature_bin_edges: bin edges, 1/m (len = counts + 1).
+        convexity: surface volume / volume of its convex hull (1 if convex).
+        n_vertices: vertices of the surface mesh.
+        n_faces: triangles of the surface mesh.
+        vertex_curvature: (n,) float surface mean curvature per vertex, 1/m (not in
+            ``to_dict`` unless asked).
     """
 
     volume: float
     area: float
     sphericity: float
     equivalent_diameter: float
+    principal_axes: tuple[float, float, float]
+    principal_extents: tuple[float, float, float]
+    inertia: tuple[tuple[float, float, float], ...]
+    analytic: bool
+    n_parts: int
+    max_part_vertices: int
+    surface_volume: float
+    surface_area: float
+    surface_sphericity: float
+    surface_equivalent_diameter: float
     mean_curvature: float
     mean_curvature_normalized: float
     curvature_histogram: tuple[int, ...]
     curvature_bin_edges: tuple[float, ...]
-    principal_axes: tuple[float, float, float]
-    principal_extents: tuple[float, float, float]
-    inertia: tuple[tuple[float, float, float], ...]
     convexity: float
     n_vertices: int
     n_faces: int
-    n_parts: int
-    max_part_vertices: int
-    parts_volume: float
-    analytic: bool
-    mesh_volume: float
-    mesh_area: float
     vertex_curvature: np.ndarray = field(repr=False, compare=False, default=None)
 
     def to_dict(self, per_vertex: bool = False) -> dict:
         """Plain, JSON-ready dict (lists for tuples); ``per_vertex`` adds ``vertex_curvature``."""
-        out = {
-            "volume": self.volume,
-            "area": self.area,
-            "sphericity": self.sphericity,
-            "equivalent_diameter": self.equivalent_diameter,
-            "mean_curvature": self.mean_curvature,
-            "mean_curvature_normalized": self.mean_curvature_normalized,
-            "curvature_histogram": {"counts": list(self.curvature_histogram),
-                                    "bin_edges": list(self.curvature_bin_edges)},
-            "principal_axes": list(self.principal_axes),
-            "principal_extents": list(self.principal_extents),
-            "inertia": [list(r) for r in self.inertia],
-            "convexity": self.convexity,
-            "n_vertices": self.n_vertices,
-            "n_faces": self.n_faces,
-            "n_parts": self.n_parts,
-            "max_part_vertices": self.max_part_vertices,
-            "parts_volume": self.parts_volume,
-            "analytic": self.analytic,
-            "mesh_volume": self.mesh_volume,
-            "mesh_area": self.mesh_area,
-        }
+        out = {}
+        for name in self.__dataclass_fields__:
+            if name == "vertex_curvature":
+                continue
+            value = getattr(self, name)
+            if name == "curvature_histogram":
+                out[name] = {"counts": list(value), "bin_edges": list(self.curvature_bin_edges)}
+            elif name != "curvature_bin_edges":
+                out[name] = [list(r) for r in value] if name == "inertia" else (
+                    list(value) if isinstance(value, tuple) else value)
+        out["geometry"] = {"collided": "volume, area, sphericity, equivalent_diameter, principal_axes, "
+                                      "principal_extents, inertia",
+                           "surface": "surface_*, mean_curvature*, curvature_histogram, convexity"}
         if per_vertex and self.vertex_curvature is not None:
             out["vertex_curvature"] = [float(x) for x in self.vertex_curvature]
         return out
@@ -344,57 +215,49 @@ def grain_metrics(grain: Grain, bins: int = 20) -> GrainMetrics:
 
     Args:
         grain: the grain (any size; metrics are in its units, metres).
-        bins: number of histogram bins for the vertex mean curvature.
+        bins: number of histogram bins for the surface's vertex mean curvature.
 
     Returns:
-        A :class:`GrainMetrics`: analytic solid measures for primitives, mesh measures
-        otherwise; curvature from the full-resolution mesh in both cases.
+        A :class:`GrainMetrics`: the collided solid's measures (analytic for primitives)
+        and the full-resolution surface's (``surface_*``, curvature, convexity).
     """
     v, f = grain.vertices, grain.faces
-    mesh_vol = volume(v, f)
-    mesh_area = surface_area(v, f)
-    if grain.primitive is not None:
-        solid = primitive_solid(*grain.primitive)
-        vol, area, m2 = solid["volume"], solid["area"], solid["second_moment"]
-        lengths, dirs = _principal(m2, vol)
-        # axis-aligned primitive: each principal direction is a coordinate axis
-        extents = solid["extents"][np.argmax(np.abs(dirs), axis=1)]
-    else:
-        vol, area = mesh_vol, mesh_area
-        m2 = second_moment(v, f)
-        lengths, extents, _ = principal_axes(v, f)
+    solid = collided_solid(grain)
+    surf_vol = volume(v, f)
+    surf_area = surface_area(v, f)
+    surf_d = equivalent_diameter(surf_vol)
     h, h_area = mean_curvature(v, f)
     h_mean = float((h * h_area).sum() / h_area.sum())
-    d_eq = equivalent_diameter(vol)
     counts, edges = np.histogram(h, bins=bins)
-    inertia = np.trace(m2) * np.eye(3) - m2
     return GrainMetrics(
-        volume=float(vol),
-        area=float(area),
-        sphericity=sphericity(vol, area),
-        equivalent_diameter=d_eq,
-        mean_curvature=h_mean,
-        mean_curvature_normalized=h_mean * d_eq / 2.0,
-        curvature_histogram=tuple(int(c) for c in counts),
-        curvature_bin_edges=tuple(float(e) for e in edges),
-        principal_axes=tuple(float(x) for x in lengths),
-        principal_extents=tuple(float(x) for x in extents),
-        inertia=tuple(tuple(float(x) for x in row) for row in inertia),
-        convexity=min(mesh_vol / _hull_volume(v), 1.0),
-        n_vertices=int(len(v)),
-        n_faces=int(len(f)),
+        volume=float(solid.volume),
+        area=float(solid.area),
+        sphericity=sphericity(solid.volume, solid.area),
+        equivalent_diameter=equivalent_diameter(solid.volume),
+        principal_axes=tuple(float(x) for x in solid.principal_axes),
+        principal_extents=tuple(float(x) for x in solid.principal_extents),
+        inertia=tuple(tuple(float(x) for x in row) for row in solid.inertia),
+        analytic=solid.analytic,
         n_parts=len(grain.parts),
         max_part_vertices=max((len(p.vertices) for p in grain.parts), default=0),
-        parts_volume=float(sum(volume(p.vertices, p.faces) for p in grain.parts)),
-        analytic=grain.primitive is not None,
-        mesh_volume=mesh_vol,
-        mesh_area=mesh_area,
+        surface_volume=surf_vol,
+        surface_area=surf_area,
+        surface_sphericity=sphericity(surf_vol, surf_area),
+        surface_equivalent_diameter=surf_d,
+        mean_curvature=h_mean,
+        mean_curvature_normalized=h_mean * surf_d / 2.0,
+        curvature_histogram=tuple(int(c) for c in counts),
+        curvature_bin_edges=tuple(float(e) for e in edges),
+        convexity=min(surf_vol / _hull_volume(v), 1.0),
+        n_vertices=int(len(v)),
+        n_faces=int(len(f)),
         vertex_curvature=h,
     )
 
 
 __all__ = [
     "face_areas", "surface_area", "volume", "centroid", "second_moment", "inertia_tensor",
-    "principal_axes", "primitive_solid", "sphericity", "equivalent_diameter", "vertex_normals", "mean_curvature",
+    "principal_axes", "primitive_solid", "collided_solid",
+    "sphericity", "equivalent_diameter", "vertex_normals", "mean_curvature",
     "GrainMetrics", "grain_metrics",
 ]

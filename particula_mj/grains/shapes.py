@@ -3,10 +3,11 @@
 Each generator returns one :class:`~particula_mj.grains.grain.Grain` whose frame has its
 origin at the solid's centroid, with
 
-* ``vertices``/``faces``: the full-resolution closed surface (metrics, export);
+* ``vertices``/``faces``: the full-resolution closed surface (surface metrics; surface exports);
 * ``parts``: convex collision hulls capped to ``max_hull_vertices`` (MuJoCo
-  ``maxhullvert``), by greedy farthest-outside-point insertion (see
-  :mod:`particula_mj.grains.hull`);
+  ``maxhullvert``), by greedy volume-maximising vertex selection (see
+  :mod:`particula_mj.grains.hull`): the solid MuJoCo collides, and the grain's origin is
+  its centroid;
 * ``primitive``: the exact MuJoCo geom for sphere, ellipsoid, box and cylinder.
 
 The generators return *unsized* grains (a unit sphere, unit-radius Perlin grain, ...);
@@ -32,6 +33,7 @@ from particula_mj.grains import metrics
 from particula_mj.grains.grain import ConvexPart, Grain
 from particula_mj.grains.hull import convex_hull, convex_part
 from particula_mj.grains.noise import fbm
+from particula_mj.grains.solid import collided_solid
 from particula_mj.grains.sizing import size_grain
 from particula_mj.spec import SHAPE_KINDS, GrainShape, SpecError
 
@@ -144,15 +146,14 @@ def cube_surface_points(divisions: int) -> np.ndarray:
 
 def _grain(kind: str, vertices: np.ndarray, faces: np.ndarray, part_points: list[np.ndarray],
            max_hull_vertices: int, params: Mapping, primitive=None) -> Grain:
-    """Assemble a Grain: shift to the solid centroid, cap the parts, freeze the arrays."""
+    """Assemble a Grain: cap the parts, put the origin at the collided solid's centroid
+    (a primitive's centre), freeze the arrays."""
     v = np.asarray(vertices, dtype=float)
     f = np.asarray(faces, dtype=np.int64)
-    c = metrics.centroid(v, f) if primitive is None else np.zeros(3)
-    parts = []
-    for pts in part_points:
-        part = convex_part(np.asarray(pts, dtype=float) - c, max_hull_vertices)
-        parts.append(ConvexPart(_readonly(part.vertices), _readonly(part.faces)))
-    return Grain(kind=kind, vertices=_readonly(v - c), faces=_readonly(f), parts=tuple(parts),
+    parts = tuple(convex_part(np.asarray(pts, dtype=float), max_hull_vertices) for pts in part_points)
+    c = np.zeros(3) if primitive is not None else collided_solid(Grain(kind, v, f, parts)).centroid
+    parts = tuple(ConvexPart(_readonly(p.vertices - c), _readonly(p.faces)) for p in parts)
+    return Grain(kind=kind, vertices=_readonly(v - c), faces=_readonly(f), parts=parts,
                  primitive=primitive, params=MappingProxyType(dict(params)))
 
 

@@ -1,17 +1,22 @@
 """Scaling a grain to a target diameter D: the three sizing modes.
 
-* ``'volume'``: the grain's volume equals that of the sphere of diameter D, pi D^3 / 6;
-* ``'inside_sphere'``: the grain is inscribed in the sphere of diameter D centred at its
-  centroid (largest vertex distance from the centroid = D / 2);
-* ``'contains_sphere'``: the sphere of diameter D centred at the centroid is inscribed in
-  the grain (smallest distance from the centroid to the face planes of the grain's convex
-  hull = D / 2; for a non-convex grain that is the hull, not the surface).
+Every mode sizes the **collided solid**, the geometry MuJoCo simulates and the pack reports
+(:func:`~particula_mj.grains.solid.collided_solid`: the exact primitive, or the union of
+the capped convex hulls); the full-resolution surface is scaled by the same factor, so it
+may reach a little beyond the collided solid.
 
-For the exact MuJoCo primitives (``grain.primitive`` set: sphere, ellipsoid, box, cylinder)
-the measures are the primitive's analytic ones, because the primitive is what is simulated:
-a sphere sized to D by any mode has radius exactly D / 2, and its volume is pi D^3 / 6 (its
-inscribed icosphere mesh is a little smaller). Other grains are measured on their
-full-resolution mesh.
+* ``'volume'``: the collided volume equals that of the sphere of diameter D, pi D^3 / 6
+  (the target volume);
+* ``'inside_sphere'``: the collided solid is inscribed in the sphere of diameter D centred
+  at its centroid (largest distance of a hull vertex from the centroid = D / 2); its
+  volume is then whatever the shape gives, below pi D^3 / 6;
+* ``'contains_sphere'``: the sphere of diameter D centred at the centroid is inscribed in
+  the collided solid (smallest distance from the centroid to the face planes of its convex
+  hull = D / 2; for several CoACD parts, the hull of their union); its volume is then above
+  pi D^3 / 6.
+
+A sphere sized to D by any mode has radius exactly D / 2 (the primitive is simulated; its
+inscribed icosphere mesh is a little smaller).
 
 Size *distributions* (which D each grain gets) live in
 :mod:`particula_mj.grains.distributions`.
@@ -25,9 +30,8 @@ from types import MappingProxyType
 
 import numpy as np
 
-from particula_mj.grains import metrics
 from particula_mj.grains.grain import ConvexPart, Grain
-from particula_mj.grains.hull import hull_planes
+from particula_mj.grains.solid import collided_solid
 from particula_mj.spec import SIZING_MODES, SpecError
 
 
@@ -47,36 +51,11 @@ class SizeMeasures:
     inradius: float
 
 
-def primitive_measures(geom_type: str, size: tuple[float, ...]) -> SizeMeasures:
-    """Analytic measures of a centred MuJoCo primitive.
-
-    Args:
-        geom_type: 'sphere', 'ellipsoid', 'box' or 'cylinder'.
-        size: MuJoCo size: (r,), (a, b, c), half-sizes (hx, hy, hz), (r, half_height).
-    """
-    try:
-        vol = metrics.primitive_solid(geom_type, size)["volume"]
-    except ValueError:
-        raise SpecError("primitive", geom_type, "must be one of 'sphere', 'ellipsoid', 'box', 'cylinder'") from None
-    s = [float(x) for x in size]
-    if geom_type in ("sphere", "ellipsoid"):
-        return SizeMeasures(vol, max(s), min(s))
-    if geom_type == "box":
-        return SizeMeasures(vol, math.sqrt(sum(x * x for x in s)), min(s))
-    return SizeMeasures(vol, math.hypot(s[0], s[1]), min(s))     # cylinder (r, half_height)
-
-
 def size_measures(grain: Grain) -> SizeMeasures:
-    """Volume, circumradius and inradius of a grain (analytic for primitives)."""
-    if grain.primitive is not None:
-        return primitive_measures(*grain.primitive)
-    v = np.asarray(grain.vertices, dtype=float)
-    _, offsets = hull_planes(v)
-    return SizeMeasures(
-        volume=metrics.volume(v, grain.faces),
-        circumradius=float(np.linalg.norm(v, axis=1).max()),
-        inradius=float(max(-offsets.max(), 0.0)),
-    )
+    """Volume, circumradius and inradius of the grain's collided solid (analytic for
+    primitives; see :func:`~particula_mj.grains.solid.collided_solid`)."""
+    solid = collided_solid(grain)
+    return SizeMeasures(solid.volume, solid.circumradius, solid.inradius)
 
 
 def scale_factor(grain: Grain, diameter: float, mode: str = "volume") -> float:
@@ -127,4 +106,4 @@ def _readonly(a: np.ndarray) -> np.ndarray:
     return a
 
 
-__all__ = ["SizeMeasures", "primitive_measures", "size_measures", "scale_factor", "size_grain"]
+__all__ = ["SizeMeasures", "size_measures", "scale_factor", "size_grain"]

@@ -1,8 +1,14 @@
 """Mesh export of a pack: the whole pack in one file, or one file per grain (STL, PLY, OBJ).
 
-Grains are written in the world frame (metres), from either their full-resolution surface
-(``geometry='surface'``, the default: what the grain looks like) or their convex collision
-parts (``geometry='collision'``: what MuJoCo collided, one closed hull per part). Meshes are
+Grains are written in the world frame (metres). ``geometry`` picks which solid:
+
+* ``'collided'`` (the default): the solid MuJoCo collided and the pack reports
+  (:func:`~particula_mj.grains.solid.collided_pieces`: one closed hull per convex part; a
+  primitive as its inscribed tessellation), so exported grains overlap no more than the
+  simulation let them;
+* ``'surface'``: the full-resolution surface meshes (what the grain generator made; scaled
+  like the collided solid, they reach a little beyond it and can overlap their neighbours);
+* ``'collision'``: the raw convex parts as stored (a primitive's parts are not simulated). Meshes are
 assembled with numpy and written by trimesh; the whole-pack file is one triangle soup whose
 connected components are the grains (PLY files also carry a per-face ``grain`` property).
 """
@@ -14,15 +20,21 @@ from pathlib import Path
 import numpy as np
 
 MESH_FORMATS = ("stl", "ply", "obj")
+GEOMETRIES = ("collided", "surface", "collision")
+"""Which solid an export describes (see the module docstring)."""
 
 
 def _grain_meshes(pack, geometry: str):
     """Per shape, the list of (vertices, faces) pieces in the unit-shape frame."""
     from scipy.spatial import ConvexHull
 
+    from ..grains.solid import collided_pieces
+
     out = []
     for s in pack.shapes:
-        if geometry == "surface":
+        if geometry == "collided":
+            out.append(collided_pieces(s))
+        elif geometry == "surface":
             out.append([(np.asarray(s.vertices, float), np.asarray(s.faces, np.int64))])
         elif geometry == "collision":
             pieces = []
@@ -32,7 +44,7 @@ def _grain_meshes(pack, geometry: str):
                 pieces.append((v, f))
             out.append(pieces or [(np.asarray(s.vertices, float), np.asarray(s.faces, np.int64))])
         else:
-            raise ValueError(f"geometry = {geometry!r}: must be 'surface' or 'collision'")
+            raise ValueError(f"geometry = {geometry!r}: must be one of {', '.join(map(repr, GEOMETRIES))}")
     return out
 
 
@@ -45,13 +57,13 @@ def _hull_faces(hull, v):
     return f
 
 
-def pack_mesh_arrays(pack, geometry: str = "surface", include_inactive: bool = False,
+def pack_mesh_arrays(pack, geometry: str = "collided", include_inactive: bool = False,
                      grains=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """World-frame triangle soup of the pack.
 
     Args:
         pack: the pack.
-        geometry: 'surface' or 'collision'.
+        geometry: one of :data:`GEOMETRIES` (default the collided solid).
         include_inactive: also grains of disappeared layers.
         grains: grain indices to include (default all active).
 
@@ -93,7 +105,7 @@ def _fmt(path: Path, fmt: str | None) -> str:
 
 
 def export_meshes(pack, path: str | Path, per_grain: bool = False, fmt: str | None = None,
-                  geometry: str = "surface", include_inactive: bool = False) -> list[Path]:
+                  geometry: str = "collided", include_inactive: bool = False) -> list[Path]:
     """Write the pack's grain meshes (``particula-mj export ... meshes``).
 
     Args:
@@ -104,7 +116,8 @@ def export_meshes(pack, path: str | Path, per_grain: bool = False, fmt: str | No
             ``<path>/grain_00000.<fmt>``, ``fmt`` defaulting to stl).
         per_grain: one file per grain instead of one for the pack.
         fmt: 'stl', 'ply' or 'obj' (default from the suffix).
-        geometry: 'surface' (full-resolution meshes) or 'collision' (convex parts).
+        geometry: 'collided' (default: the simulated solid), 'surface' (full-resolution
+            meshes) or 'collision' (the stored convex parts).
         include_inactive: also export grains of disappeared layers.
 
     Returns:
@@ -137,4 +150,4 @@ def export_meshes(pack, path: str | Path, per_grain: bool = False, fmt: str | No
     return written
 
 
-__all__ = ["MESH_FORMATS", "pack_mesh_arrays", "export_meshes"]
+__all__ = ["MESH_FORMATS", "GEOMETRIES", "pack_mesh_arrays", "export_meshes"]
