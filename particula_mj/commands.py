@@ -76,7 +76,9 @@ def _fmt(por: dict, key: str) -> str:
         reason = por.get(f"{key}_error")
         return "n/a" + (f" ({reason})" if reason else "")
     v = entry.get("mesh") or entry.get("voxel")
-    return f"{v['porosity']:.4f} +- {v['uncertainty']:.4f} ({v['method']})"
+    band = f", wall band {por['wall_band']:.2g} d" if key == "interior" and "wall_band" in por else ""
+    unc = "" if v["uncertainty"] is None else f" +- {v['uncertainty']:.4f}"
+    return f"{v['porosity']:.4f}{unc} ({v['method']}{band})"
 
 
 def spec_and_output(args: argparse.Namespace) -> tuple[PackSpec, list[str], Path]:
@@ -204,7 +206,9 @@ def add_analyze_parser(sub) -> None:
     p = sub.add_parser("analyze", help="porosity, coordination, forces, fabric, shape statistics of a pack")
     p.add_argument("pack")
     p.add_argument("--json", action="store_true", help="print JSON")
-    p.add_argument("--wall-band", type=float, default=4.0, help="interior region's wall band, mean diameters")
+    p.add_argument("--wall-band", type=float, default=None,
+                   help="interior region's band next to walls, floor and top, mean diameters "
+                        "(default: adapted to the pack, 1-4)")
     p.add_argument("--voxels-per-diameter", type=float, default=20.0)
     p.add_argument("--store", action="store_true", help="store the results in the pack file")
     p.set_defaults(handler=cmd_analyze)

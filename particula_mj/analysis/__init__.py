@@ -17,8 +17,8 @@ import numpy as np
 from .contacts import (DEFAULT_EXCLUDE_BAND, coordination, fabric_tensor, force_statistics, geometric_contacts,
                        interior_grains)
 from .porosity import (DEFAULT_MAX_BYTES, DEFAULT_OFFSETS, DEFAULT_VOXELS_PER_DIAMETER, DEFAULT_WALL_BAND,
-                       PorosityResult, Region, container_region, interior_region, mean_diameter, mesh_porosity,
-                       porosity_report, top_surface, voxel_porosity)
+                       MIN_WALL_BAND, PorosityResult, Region, auto_wall_band, container_region, interior_region,
+                       mean_diameter, mesh_porosity, porosity_report, top_surface, voxel_porosity)
 from .stats import shape_statistics
 from .synthetic import LATTICES, lattice_pack, random_sphere_pack, sphere_pack
 
@@ -38,7 +38,7 @@ def _plain(obj):
     return obj
 
 
-def analyze(pack, wall_band: float = DEFAULT_WALL_BAND,
+def analyze(pack, wall_band: float | None = None,
             voxels_per_diameter: float = DEFAULT_VOXELS_PER_DIAMETER, n_offsets: int = DEFAULT_OFFSETS,
             exclude_band: float = DEFAULT_EXCLUDE_BAND, contact_tolerance: float | None = None,
             seed: int = 0, max_bytes: float = DEFAULT_MAX_BYTES, per_grain: bool = False) -> dict:
@@ -47,7 +47,9 @@ def analyze(pack, wall_band: float = DEFAULT_WALL_BAND,
     Args:
         pack: a :class:`~particula_mj.pack.Pack`.
         wall_band: band excluded from the interior porosity region next to walls, floor and
-            top surface, in mean diameters (default 4, see :mod:`.porosity`).
+            top surface, in mean diameters; None (default): adapted to the pack, 1-4
+            diameters (:func:`~.porosity.auto_wall_band`; the band used is reported as
+            ``porosity.wall_band``).
         voxels_per_diameter: voxel resolution of the porosity estimates.
         n_offsets: random voxel-grid offsets (the uncertainty comes from their scatter).
         exclude_band: band excluded from coordination statistics, mean diameters.
@@ -119,6 +121,6 @@ __all__ = [
     "analyze", "analyze_file", "Region", "PorosityResult", "mean_diameter", "top_surface", "container_region",
     "interior_region", "mesh_porosity", "voxel_porosity", "porosity_report", "geometric_contacts", "coordination",
     "interior_grains", "force_statistics", "fabric_tensor", "shape_statistics", "lattice_pack",
-    "random_sphere_pack", "sphere_pack", "LATTICES", "DEFAULT_WALL_BAND", "DEFAULT_VOXELS_PER_DIAMETER",
+    "random_sphere_pack", "sphere_pack", "LATTICES", "DEFAULT_WALL_BAND", "MIN_WALL_BAND", "auto_wall_band", "DEFAULT_VOXELS_PER_DIAMETER",
     "DEFAULT_OFFSETS", "DEFAULT_EXCLUDE_BAND", "DEFAULT_MAX_BYTES",
 ]

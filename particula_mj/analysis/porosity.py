@@ -28,7 +28,14 @@ at the lid's lower face.
 The **interior** (:func:`interior_region`) excludes a band of ``wall_band`` mean diameters
 next to the side walls, the floor and the top surface. Near a wall the porosity is 1 and
 oscillates back to the bulk value within ~4-5 diameters (Benenati & Brosilow 1962; Mueller
-1992), so the default band is 4 diameters.
+1992), so the band is 4 diameters where the pack is large enough. By default
+(``wall_band=None``) the band adapts to the pack (:func:`auto_wall_band`): a quarter of the
+pack's smaller extent (its width, or its height up to the top surface) when that is below 4,
+so that the interior keeps half the width and half the height, but never below
+:data:`MIN_WALL_BAND` (1 diameter: the first, most ordered grain layer at a wall). A
+200-grain pack in a cube-like box (~5.6 diameters wide and high) gets a band of ~1.4
+diameters. The band used is reported; a small band leaves some of the wall's ordering in
+the interior value, which is then a little above the bulk porosity of a large pack.
 
 References:
     Benenati, R. F., Brosilow, C. B. (1962). Void fraction distribution in beds of spheres.
@@ -48,7 +55,12 @@ from scipy.spatial import ConvexHull, cKDTree
 from .raster import Grid, PackSolids, check_memory, pack_solids, rasterize
 
 DEFAULT_WALL_BAND = 4.0
-"""Wall band excluded from the interior, in mean diameters (wall effect decays in ~4-5 d)."""
+"""Wall band excluded from the interior of a large pack, in mean diameters (the wall effect
+decays in ~4-5 d); the automatic band (:func:`auto_wall_band`) is at most this."""
+MIN_WALL_BAND = 1.0
+"""Smallest automatic wall band, mean diameters."""
+AUTO_BAND_SHARE = 0.25
+"""The automatic band is this share of the pack's smaller extent (width or height)."""
 DEFAULT_VOXELS_PER_DIAMETER = 20.0
 DEFAULT_OFFSETS = 4
 DEFAULT_MAX_BYTES = 2 * 2**30
@@ -155,22 +167,41 @@ def container_region(pack, top: float | None = None) -> Region:
     return Region.box((-hx, -hy, 0.0), (hx, hy, top))
 
 
-def interior_region(pack, wall_band: float = DEFAULT_WALL_BAND, top: float | None = None,
+def auto_wall_band(pack, top: float | None = None) -> float:
+    """The default wall band, mean diameters: :data:`AUTO_BAND_SHARE` of the pack's smaller
+    extent (container width, or height up to ``top``), within [:data:`MIN_WALL_BAND`,
+    :data:`DEFAULT_WALL_BAND`].
+
+    Args:
+        pack: the pack.
+        top: top surface height, m (default :func:`top_surface`).
+    """
+    d = mean_diameter(pack)
+    top = top_surface(pack) if top is None else float(top)
+    _, hx, hy = _footprint(pack)
+    extent = min(2 * min(hx, hy), top) / d
+    return float(min(DEFAULT_WALL_BAND, max(MIN_WALL_BAND, AUTO_BAND_SHARE * extent)))
+
+
+def interior_region(pack, wall_band: float | None = None, top: float | None = None,
                     floor_band: float | None = None, top_band: float | None = None) -> Region:
     """The interior: the container below the top minus bands next to walls, floor and top.
 
     Args:
         pack: the pack.
-        wall_band: band next to the side walls, in mean diameters (>= 0).
+        wall_band: band next to the side walls, in mean diameters (>= 0); None: the
+            automatic band (:func:`auto_wall_band`).
         top: top surface height, m (default :func:`top_surface`).
         floor_band, top_band: bands above the floor and below the top, in mean diameters
             (default: ``wall_band``).
 
     Raises:
-        ValueError: the bands leave no interior (names the band and the largest allowed).
+        ValueError: the bands leave no interior (says why, and the largest band allowed).
     """
     d = mean_diameter(pack)
     top = top_surface(pack) if top is None else float(top)
+    auto = wall_band is None
+    wall_band = auto_wall_band(pack, top) if auto else wall_band
     fb = wall_band if floor_band is None else floor_band
     tb = wall_band if top_band is None else top_band
     if min(wall_band, fb, tb) < 0:
@@ -180,10 +211,15 @@ def interior_region(pack, wall_band: float = DEFAULT_WALL_BAND, top: float | Non
     w = wall_band * d
     if z1 <= z0 or min(hx, hy) <= w:
         lim = min(min(hx, hy) / d, top / d / 2 if floor_band is None and top_band is None else math.inf)
+        size = (f"the pack is {2 * min(hx, hy) / d:.3g} mean diameters wide and {top / d:.3g} high "
+                f"(up to its top surface)")
+        if auto:
+            raise ValueError(f"no interior region: {size}, and even the smallest automatic band, "
+                             f"{MIN_WALL_BAND:g} mean diameter next to the walls, the floor and the top, "
+                             f"leaves nothing; give a wall band < {lim:.3g} or build a larger pack")
         raise ValueError(
-            f"wall_band = {wall_band!r} (floor_band {fb!r}, top_band {tb!r}) mean diameters leaves no "
-            f"interior in a container of half-width {min(hx, hy) / d:.3g} and pack height "
-            f"{top / d:.3g} mean diameters; use a band < {lim:.3g}")
+            f"no interior region: wall_band = {wall_band!r} (floor_band {fb!r}, top_band {tb!r}) mean diameters "
+            f"leaves nothing, {size}; use a band < {lim:.3g}")
     if kind == "cylinder":
         return Region.cylinder(hx - w, z0, z1)
     return Region.box((-hx + w, -hy + w, z0), (hx - w, hy - w, z1))
@@ -584,7 +620,7 @@ def _wall_distance(region: Region, x, y):
     return np.minimum(dx, dy)
 
 
-def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
+def porosity_report(pack, wall_band: float | None = None,
                     voxels_per_diameter: float = DEFAULT_VOXELS_PER_DIAMETER,
                     n_offsets: int = DEFAULT_OFFSETS, seed: int = 0, bin_width: float = 0.1,
                     rev_sizes: int = 12, max_bytes: float = DEFAULT_MAX_BYTES) -> dict:
@@ -599,7 +635,8 @@ def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
 
     Args:
         pack: the pack.
-        wall_band: interior band, mean diameters (see :func:`interior_region`).
+        wall_band: interior band, mean diameters; None: adapted to the pack
+            (:func:`auto_wall_band`). The band used is reported as 'wall_band'.
         voxels_per_diameter: resolution.
         n_offsets: random grid offsets.
         seed: seed of the offsets.
@@ -616,11 +653,13 @@ def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
     top = top_surface(pack)
     sol = pack_solids(pack)
     bulk = container_region(pack, top)
+    band_rule = "automatic" if wall_band is None else "given"
     try:
         inner = interior_region(pack, wall_band, top)
         inner_err = None
     except ValueError as exc:
         inner, inner_err = None, str(exc)
+    wall_band = auto_wall_band(pack, top) if wall_band is None else wall_band
     h = d / voxels_per_diameter
     dom = Region(bulk.kind, bulk.lower, (bulk.upper[0], bulk.upper[1], top + d), bulk.radius)
     bw = max(bin_width * d, h)
@@ -674,6 +713,7 @@ def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
         "voxels_per_diameter": float(voxels_per_diameter),
         "n_offsets": int(n_offsets),
         "wall_band": float(wall_band),
+        "wall_band_rule": band_rule,
         "bulk": {"voxel": voxel_result(0, bulk), "mesh": mesh_porosity(pack, bulk, sol).to_dict()},
         "interior": (None if inner is None else
                      {"voxel": voxel_result(1, inner), "mesh": mesh_porosity(pack, inner, sol).to_dict()}),
@@ -691,6 +731,6 @@ def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
     return out
 
 
-__all__ = ["DEFAULT_WALL_BAND", "DEFAULT_VOXELS_PER_DIAMETER", "DEFAULT_OFFSETS", "DEFAULT_MAX_BYTES",
+__all__ = ["DEFAULT_WALL_BAND", "MIN_WALL_BAND", "AUTO_BAND_SHARE", "auto_wall_band", "DEFAULT_VOXELS_PER_DIAMETER", "DEFAULT_OFFSETS", "DEFAULT_MAX_BYTES",
            "Region", "PorosityResult", "mean_diameter", "top_surface", "container_region", "interior_region",
            "sphere_volume_in_region", "mesh_porosity", "voxel_porosity", "porosity_report"]
