@@ -116,7 +116,8 @@ class Pack:
         contacts: final contacts.
         container: container geometry.
         lid: final lid state or None.
-        model_xml: compiled MuJoCo model as XML (re-open the pack in MuJoCo).
+        model_xml: the MuJoCo model of the settled pack as XML, keyframe 0 its final state
+            (:meth:`to_mujoco`).
         provenance: seed, versions, wall time per stage, settle diagnostics.
         analysis: results of analysis functions stored with the pack.
     """
@@ -171,6 +172,40 @@ class Pack:
         """(n,) radius of each grain's bounding sphere about its centroid, m."""
         unit = np.array([np.linalg.norm(s.vertices, axis=1).max() for s in self.shapes])
         return unit[self.shape_id] * self.scale
+
+    def to_mujoco(self):
+        """The settled pack as a MuJoCo model and state.
+
+        Returns:
+            ``(mujoco.MjModel, mujoco.MjData)``: the stored model (``model_xml``) reset to
+            its keyframe 0, the pack as it ended (grains at their final poses with contacts
+            on, container and lid where they ended; see
+            :mod:`particula_mj.sim.settled_model`), with ``mj_forward`` applied. MJCF text
+            keeps 6 significant digits, so the grains' poses are then set from
+            ``position``/``quaternion`` (float64) as well.
+
+        Raises:
+            ValueError: the pack has no model, or one without that keyframe (a pack written
+                before packs stored their settled state).
+        """
+        import mujoco
+
+        if not self.model_xml:
+            raise ValueError("pack.model_xml: empty; only packs built by a simulation carry a MuJoCo model")
+        m = mujoco.MjModel.from_xml_string(self.model_xml)
+        if m.nkey == 0:
+            raise ValueError("pack.model_xml: has no keyframe, so not the settled state (the pack was written "
+                             "by an older particula_mj); rebuild the pack from its spec")
+        d = mujoco.MjData(m)
+        mujoco.mj_resetDataKeyframe(m, d, 0)
+        for i in np.flatnonzero(np.asarray(self.active, bool) & ~np.asarray(self.cemented, bool)):
+            body = m.body(f"grain{i}")
+            if body.jntnum[0] == 1:
+                a = m.jnt_qposadr[body.jntadr[0]]
+                d.qpos[a:a + 3] = self.position[i]
+                d.qpos[a + 3:a + 7] = self.quaternion[i]
+        mujoco.mj_forward(m, d)
+        return m, d
 
     def save(self, path: str | Path) -> Path:
         """Write the pack to HDF5 (see :mod:`particula_mj.io.hdf5`)."""

@@ -26,6 +26,7 @@ from ..scene import builder
 from ..spec import Layer, PackSpec, dumps
 from .cpu import CEMENTED, RELEASED, Simulation
 from .deposit import Depositor, inside_container, pile_top
+from .settled_model import settle_for_reopening, settled_model_xml
 from ..plan.population import Population, plan_population
 from ..plan.presets import SolverOptions, resolve_solver
 
@@ -177,7 +178,7 @@ def assemble_pack(spec: PackSpec, sim: Simulation, provenance: dict, lid: LidSta
         area=table["area"][pop.shape_id] * pop.diameter ** 2, sphericity=table["sphericity"][pop.shape_id],
         equivalent_diameter=np.cbrt(6 * volume / math.pi), mass=pop.density * volume,
         active=sim.status != 4, cemented=sim.status == 3, contacts=contacts, container=container,
-        lid=lid, model_xml=sim.spec.to_xml(), provenance=provenance)
+        lid=lid, model_xml=settled_model_xml(sim), provenance=provenance)
 
 
 def check_pack(pack: Pack, radius: np.ndarray) -> dict:
@@ -276,6 +277,11 @@ def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
             lid_state, lid_diag = compaction.press(sim, spec.lid, bar)
             layers.append({"press": lid_diag})
             wall["press"] = time.perf_counter() - t
+        t = time.perf_counter()     # a state that a re-opened model keeps (sim.settled_model)
+        layers.append({"reopen": settle_for_reopening(sim)})
+        if lid_state is not None:   # the lid where it ended
+            lid_state = replace(lid_state, height=compaction.lid_height(sim), force=compaction.lid_contacts(sim)[0])
+        wall["reopen"] = time.perf_counter() - t
     finally:
         bar.close()
     t = time.perf_counter()

@@ -1,0 +1,142 @@
+"""The settled pack as a MuJoCo model: the scene as it ended, with its final state as keyframe 0.
+
+A pack stores its MuJoCo model (``Pack.model_xml``) so that a user can re-open the pack in
+MuJoCo and go on simulating it. During a run the scene's MjSpec describes grains as the
+builder added them (parked outside the box, contacts off, gravity compensated) while the
+compiled model and MjData hold what happened since (releases, the lid's press settings, every
+pose). :func:`settled_model_xml` folds that back into a copy of the spec:
+
+* every live grain is released in the spec (contacts on, no gravity compensation) and its
+  body starts at its final pose, so even ``mj_resetData`` gives the settled pack;
+* cemented grains are static geometry at their poses already; removed grains are gone;
+* the joints and actuators the run changed at run time (the lid's height limit, its force
+  actuator's gain and bias) get their final values;
+* keyframe 0 (named ``settled``) holds the full final state: ``qpos`` (grains, container
+  joints, lid), zero ``qvel``, the actuators' activations (the shaker servos' targets, so the
+  container holds where it ended) and controls (the lid's final force; the shaker's target
+  velocities set to zero).
+
+:meth:`particula_mj.pack.Pack.to_mujoco` compiles it and resets to that keyframe.
+
+**A state that stays at rest when re-opened.** A run ends when every grain is slower than the
+settle speed, and most grains are then asleep (MuJoCo island sleeping). A sleeping grain can
+be out of balance: it fell asleep while creeping below the sleep tolerance. A re-opened
+model starts with every grain awake and zero velocity, and such a grain moves on (measured:
+1.3 % of its diameter in 25 ms, on an 80-grain Perlin pour). :func:`settle_for_reopening`
+therefore replays what a re-opened model does: from the final poses, zero velocities and
+every grain awake, it steps up to :data:`REOPEN_TIME` (stopping once every grain sleeps
+again) and measures how far each grain moved. Where no grain moved more than
+:data:`REOPEN_TOLERANCE` of its diameter, that starting state is the pack; otherwise the state
+reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds; the worst displacement
+of the last round is reported either way, as ``provenance['layers'][-1]['reopen']``).
+
+Measured (mujoco 4.0.1, preset 'balanced'): loose pours of 80 Perlin grains and 150 spheres
+pass in one or two rounds (worst grain 0.2-0.35 % of d). A pack pressed by a lid does not:
+120 spheres under 2000 Pa, awake, keep creeping ~9 % of d per second (the press ends when
+every grain is slower than the settle speed, ~6 mm/s for 1 cm grains), so its
+``reopen.at_rest`` is False and the re-opened model creeps the same way.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from ..scene import builder
+from .cpu import RELEASED, Simulation
+
+KEYFRAME = "settled"
+"""Name of keyframe 0 of a pack's model."""
+REOPEN_TIME = 1.0
+"""Simulated time a re-opened pack is replayed for, s."""
+REOPEN_TOLERANCE = 0.005
+"""Largest displacement in that time for the pack to count as at rest, in grain diameters."""
+REOPEN_ROUNDS = 2
+"""Rounds of replaying before the run gives up (and reports the displacement)."""
+TICK = 0.01
+"""Simulated time between checks while replaying, s."""
+
+
+def _wake_all(m: mujoco.MjModel, d: mujoco.MjData) -> None:
+    """Wake every tree (a forward pass with sleeping disabled)."""
+    saved = m.opt.enableflags
+    m.opt.enableflags = saved & ~int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+    mujoco.mj_forward(m, d)
+    m.opt.enableflags = saved
+
+
+def settle_for_reopening(sim: Simulation) -> dict:
+    """Bring the pack to a state that stays at rest when re-opened (see the module docstring).
+
+    Leaves ``sim.data`` at that state (velocities zero) and returns diagnostics: 'rounds',
+    'max_displacement_d' (the last round's worst grain displacement over its diameter),
+    'at_rest' (that displacement within :data:`REOPEN_TOLERANCE`), 'time' (simulated s).
+    """
+    m, d = sim.model, sim.data
+    live = sim.live()
+    out = {"rounds": 0, "max_displacement_d": 0.0, "at_rest": True, "time": 0.0}
+    if len(live) == 0:
+        return out
+    diameter = sim.pop.diameter[live]
+    trees = m.body_treeid[sim.body[live]]
+    nstep = max(1, int(round(TICK / m.opt.timestep)))
+    t_start = d.time
+    for k in range(REOPEN_ROUNDS):
+        start = (d.qpos.copy(), d.act.copy(), d.ctrl.copy())
+        d.qvel[:] = 0.0
+        d.qacc_warmstart[:] = 0.0
+        _wake_all(m, d)
+        p0 = sim.qpos(live)[:, :3].copy()
+        t0 = d.time
+        while d.time - t0 < REOPEN_TIME - 0.5 * m.opt.timestep:
+            sim.step(min(nstep, max(1, int(round((REOPEN_TIME - (d.time - t0)) / m.opt.timestep)))))
+            if not d.tree_awake[trees].any():
+                break
+        moved = float((np.linalg.norm(sim.qpos(live)[:, :3] - p0, axis=1) / diameter).max())
+        out.update(rounds=k + 1, max_displacement_d=moved, at_rest=moved <= REOPEN_TOLERANCE)
+        if out["at_rest"]:
+            d.qpos[:], d.act[:], d.ctrl[:] = start
+            d.qvel[:] = 0.0
+            d.qacc_warmstart[:] = 0.0
+            break
+    d.qvel[:] = 0.0
+    _wake_all(m, d)
+    out["time"] = float(d.time - t_start)
+    return out
+
+
+def settled_model_xml(sim: Simulation) -> str:
+    """MJCF of the pack as it ended (see the module docstring).
+
+    Args:
+        sim: the simulation after its last phase.
+
+    Returns:
+        The model as MuJoCo XML, with keyframe 0 the settled state.
+    """
+    m, d = sim.model, sim.data
+    s = sim.spec.copy()
+    live = np.flatnonzero(sim.status == RELEASED)
+    builder.set_released_in_spec(s, live)
+    for i, q in zip(live, sim.qpos(live)):
+        body = s.body(f"grain{int(i)}")
+        body.pos = q[:3].tolist()
+        body.quat = q[3:7].tolist()
+    for j in s.joints:
+        if j.name and not j.name.startswith("grain"):
+            jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j.name)
+            j.limited = mujoco.mjtLimited.mjLIMITED_TRUE if m.jnt_limited[jid] else mujoco.mjtLimited.mjLIMITED_FALSE
+            j.range = m.jnt_range[jid].tolist()
+            j.solref_limit = m.jnt_solref[jid].tolist()
+    ctrl = d.ctrl.copy()
+    for a in s.actuators:
+        aid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, a.name)
+        a.gainprm = m.actuator_gainprm[aid].tolist()
+        a.biasprm = m.actuator_biasprm[aid].tolist()
+        if a.name.startswith("act_container_"):
+            ctrl[aid] = 0.0              # the shaker's target velocity: hold where it is
+    s.add_key(name=KEYFRAME, qpos=d.qpos.tolist(), qvel=[0.0] * m.nv, act=d.act.tolist(), ctrl=ctrl.tolist())
+    return s.to_xml()
+
+
+__all__ = ["KEYFRAME", "REOPEN_TIME", "REOPEN_TOLERANCE", "settle_for_reopening", "settled_model_xml"]

@@ -1,0 +1,107 @@
+"""The stored MJCF is the settled pack: keyframe 0 re-opens it, and it stays at rest.
+
+Tolerances: the issue's "stepping it 1 s moves no grain more than 1 % of its diameter"; the
+keyframe's poses equal the pack's to 1e-6 of the largest coordinate (MJCF writes 6
+significant digits; ``to_mujoco`` then sets the float64 poses exactly); the lid where it
+ended to 1e-5 of a diameter (6 digits of its ~0.1 m joint position).
+"""
+
+import mujoco
+import numpy as np
+import pytest
+
+from particula_mj import spec as S
+from particula_mj.pack import Pack
+from particula_mj.sim.protocol import build_pack
+from particula_mj.sim.settled_model import KEYFRAME, REOPEN_TOLERANCE
+
+D = 0.01
+
+
+def _spec(kind, n, protocol="loose", **kw):
+    shape = S.GrainShape(kind=kind, amplitude=0.3)
+    group = S.GrainGroup(shape=shape, size=S.SizeDistribution(kind="constant", diameter=D))
+    return S.PackSpec(grain_count=n, seed=3, protocol=protocol, layers=(S.Layer(groups=(group,)),), **kw)
+
+
+@pytest.fixture(scope="module")
+def perlin_pack():
+    return build_pack(_spec("perlin", 80))
+
+
+@pytest.fixture(scope="module")
+def lid_pack():
+    lid = S.Lid(enabled=True, pressure=2000.0)
+    return build_pack(_spec("sphere", 120, protocol="compacted", lid=lid, container=S.Container(size=(1.0, 1.0, 1.0))))
+
+
+def _grain_qpos_adr(m, n):
+    bodies = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"grain{i}") for i in range(n)]
+    return bodies, np.array([m.jnt_qposadr[m.body_jntadr[b]] for b in bodies])
+
+
+def _positions(d, adr):
+    return d.qpos[adr[:, None] + np.arange(3)]
+
+
+def _check_reopens_at_rest(pack):
+    m, d = pack.to_mujoco()
+    assert m.nkey == 1 and mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_KEY, 0) == KEYFRAME
+    bodies, adr = _grain_qpos_adr(m, pack.n)
+    # the keyframe is the pack: final poses (w x y z), no parking, no gravity compensation, contacts on
+    np.testing.assert_allclose(_positions(d, adr), pack.position, atol=1e-12)
+    raw = mujoco.MjData(m)               # the keyframe alone: MJCF's 6 significant digits
+    mujoco.mj_resetDataKeyframe(m, raw, 0)
+    np.testing.assert_allclose(_positions(raw, adr), pack.position, atol=1e-6 * np.abs(pack.position).max())
+    quat = d.qpos[adr[:, None] + 3 + np.arange(4)]
+    np.testing.assert_allclose(np.abs(np.einsum("ij,ij->i", quat, pack.quaternion)), 1.0, atol=1e-9)
+    assert np.all(m.body_gravcomp[bodies] == 0)
+    geoms = np.concatenate([np.arange(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]) for b in bodies])
+    assert np.all(m.geom_contype[geoms] == 1) and np.all(m.geom_conaffinity[geoms] == 1)
+    assert np.all(d.qvel == 0)
+    # and it stays at rest: 1 s of simulation moves no grain more than 1 % of its diameter
+    p0 = _positions(d, adr).copy()
+    mujoco.mj_step(m, d, nstep=int(round(1.0 / m.opt.timestep)))
+    moved = np.linalg.norm(_positions(d, adr) - p0, axis=1) / pack.scale
+    assert moved.max() < 0.01, moved.max()
+    return m, d
+
+
+def test_perlin_pack_reopens_settled(perlin_pack, tmp_path):
+    _check_reopens_at_rest(perlin_pack)
+    reopen = perlin_pack.provenance["layers"][-1]["reopen"]
+    assert reopen["at_rest"] and reopen["max_displacement_d"] <= REOPEN_TOLERANCE
+    # the stored file re-opens the same way
+    perlin_pack.save(tmp_path / "p.h5")
+    _check_reopens_at_rest(Pack.load(tmp_path / "p.h5"))
+
+
+def test_sphere_pack_reopens_settled():
+    _check_reopens_at_rest(build_pack(_spec("sphere", 150)))
+
+
+def test_pressed_pack_keeps_its_lid_where_it_ended(lid_pack):
+    """The lid (and its press) is in the model where it ended. Whether the pressed pack stays
+    at rest is reported, not asserted: it creeps (see sim.settled_model), and the report must
+    say so truthfully."""
+    m, d = lid_pack.to_mujoco()
+    lid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "lid")
+    geom = m.body_geomadr[lid]
+    lower_face = d.geom_xpos[geom][2] - m.geom_size[geom][2]
+    assert lower_face == pytest.approx(lid_pack.lid.height, abs=1e-5 * D)   # MJCF: 6 digits of ~0.1 m
+    act = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, "lid")
+    assert d.ctrl[act] < 0            # still pressing down
+    reopen = lid_pack.provenance["layers"][-1]["reopen"]
+    _, adr = _grain_qpos_adr(m, lid_pack.n)
+    p0 = _positions(d, adr).copy()
+    mujoco.mj_step(m, d, nstep=int(round(1.0 / m.opt.timestep)))
+    moved = float((np.linalg.norm(_positions(d, adr) - p0, axis=1) / lid_pack.scale).max())
+    assert reopen["at_rest"] == (reopen["max_displacement_d"] <= REOPEN_TOLERANCE)
+    assert (moved < 0.01) or not reopen["at_rest"]
+
+
+def test_a_pack_without_a_model_says_so():
+    from particula_mj.analysis import random_sphere_pack
+
+    with pytest.raises(ValueError, match="model_xml"):
+        random_sphere_pack(20, seed=1, solid_fraction=0.3).to_mujoco()
