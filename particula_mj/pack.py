@@ -2,9 +2,13 @@
 
 A pack holds a small library of unit grain shapes (each sized so that its target diameter
 is 1 m) and, per grain, which shape it uses, its scale (its target diameter, m), pose and
-properties. Grain ``i``'s surface in the world frame is::
+properties. Grain ``i``'s collided solid (every convex part ``p`` of its shape; a primitive's size) in the
+world frame is::
 
-    R(quaternion[i]) @ (scale[i] * shapes[shape_id[i]].vertices).T + position[i]
+    R(quaternion[i]) @ (scale[i] * shapes[shape_id[i]].parts[p].vertices).T + position[i]
+
+and its full-resolution surface the same with ``.vertices``. ``position`` is the collided
+solid's centroid; ``quaternion`` is (w, x, y, z).
 
 The container's floor is the plane z = 0 and its axis is the z axis (x = y = 0).
 """
@@ -110,7 +114,12 @@ class Pack:
         group: (n,) int, global group index into ``group_names``.
         group_names: names "layer/group".
         density: (n,) float, kg/m^3.
-        volume, area, sphericity, equivalent_diameter, mass: (n,) float (m^3, m^2, -, m, kg).
+        volume, area, sphericity, equivalent_diameter, mass: (n,) float (m^3, m^2, -, m, kg),
+            all of the collided solid (what MuJoCo simulated; ``mass`` is MuJoCo's body mass).
+        principal_axes: (n, 3) float, m, or None: full axis lengths of each collided solid's
+            equal-second-moment ellipsoid, descending.
+        inertia: (n, 3, 3) float, kg m^2, or None: each collided solid's inertia tensor about
+            its centroid, in the grain frame.
         active: (n,) bool, False for grains of disappeared layers.
         cemented: (n,) bool.
         contacts: final contacts.
@@ -145,6 +154,8 @@ class Pack:
     model_xml: str = ""
     provenance: dict[str, Any] = field(default_factory=dict)
     analysis: dict[str, Any] = field(default_factory=dict)
+    principal_axes: np.ndarray | None = None
+    inertia: np.ndarray | None = None
 
     @property
     def n(self) -> int:
@@ -169,8 +180,10 @@ class Pack:
         return self.shapes[self.shape_id[i]].scaled(self.scale[i])
 
     def bounding_radius(self) -> np.ndarray:
-        """(n,) radius of each grain's bounding sphere about its centroid, m."""
-        unit = np.array([np.linalg.norm(s.vertices, axis=1).max() for s in self.shapes])
+        """(n,) radius of each grain's collided solid's bounding sphere about its centroid, m."""
+        from .grains.solid import collided_solid
+
+        unit = np.array([collided_solid(s).circumradius for s in self.shapes])
         return unit[self.shape_id] * self.scale
 
     def to_mujoco(self):

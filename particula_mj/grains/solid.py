@@ -16,15 +16,17 @@ package reports: what MuJoCo simulates.
   cubes, convex user meshes) that is exact. For CoACD's several parts of a non-convex mesh
   the parts are treated as disjoint: volume, centroid and second moments are the sums over
   the parts, exactly as MuJoCo sums its geoms into the body's mass and inertia (so the
-  reported mass is MuJoCo's); the area is the sum of the parts' areas, which also counts the
-  faces where parts touch, so it over-estimates the union's area (and under-estimates its
-  sphericity) by the share of those internal faces.
+  reported mass is MuJoCo's; overlaps between parts are counted twice, as MuJoCo counts
+  them). The area is the union's outer surface (:func:`union_area`): the parts' faces less
+  where they lie on or inside another part (on the example shell it is within 0.5 % of the
+  mesh's area; the plain sum of the parts' areas is 2.8 times that).
 * A grain without parts (a bare mesh) is its mesh.
 """
 
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -172,7 +174,7 @@ class CollidedSolid:
 
     Attributes:
         volume: m^3.
-        area: surface area, m^2 (several parts: the sum of the parts' areas).
+        area: surface area, m^2 (several parts: the union's outer surface, :func:`union_area`).
         centroid: (3,) float, m (the origin for grains built by :mod:`.shapes`).
         second_moment: (3, 3) ``integral of x x^T dV`` about ``centroid``, m^5.
         principal_axes: (3,) full axis lengths of the equal-second-moment ellipsoid, m,
@@ -200,6 +202,45 @@ class CollidedSolid:
     def inertia(self) -> np.ndarray:
         """(3, 3) inertia tensor about the centroid for unit density, m^5 (kg m^2 per kg/m^3)."""
         return np.trace(self.second_moment) * np.eye(3) - self.second_moment
+
+
+UNION_SAMPLES = 8
+"""Grid of the union's area: each triangle is cut into UNION_SAMPLES^2 sub-triangles whose
+centres are tested."""
+UNION_TOUCH = 1e-3
+"""Faces closer than this (relative to the grain's size) to another part count as internal."""
+_UNION_AREA: "weakref.WeakKeyDictionary[Grain, float]" = weakref.WeakKeyDictionary()
+
+
+def union_area(parts) -> float:
+    """Outer surface area of a union of convex parts, m^2: every part's faces less the share
+    of their area that lies inside, or within :data:`UNION_TOUCH` of the grain size of, another
+    part (area-weighted grid of :data:`UNION_SAMPLES`^2 points per triangle).
+
+    Args:
+        parts: sequence of :class:`~particula_mj.grains.grain.ConvexPart`.
+    """
+    k = UNION_SAMPLES
+    ij = [(i, j) for i in range(k) for j in range(k - i)]
+    up = [[(i + 1 / 3) / k, (j + 1 / 3) / k] for i, j in ij]
+    down = [[(i + 2 / 3) / k, (j + 2 / 3) / k] for i, j in ij if i + j < k - 1]
+    bary = np.array(up + down)
+    weights = np.column_stack([1 - bary.sum(axis=1), bary])                 # (k^2, 3)
+    verts = [np.asarray(p.vertices, float) for p in parts]
+    hulls = [ConvexHull(v).equations for v in verts]
+    lo, hi = np.array([v.min(axis=0) for v in verts]), np.array([v.max(axis=0) for v in verts])
+    eps = UNION_TOUCH * float(np.ptp(np.vstack(verts), axis=0).max())
+    total = 0.0
+    for a, p in enumerate(parts):
+        tri = verts[a][np.asarray(p.faces, np.int64)]                           # (m, 3, 3)
+        area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+        pts = np.einsum("sk,mkc->msc", weights, tri)                            # (m, k^2, 3)
+        covered = np.zeros(pts.shape[:2], bool)
+        for b, eq in enumerate(hulls):
+            if b != a and np.all(lo[b] <= hi[a] + eps) and np.all(hi[b] >= lo[a] - eps):
+                covered |= (pts @ eq[:, :3].T + eq[:, 3]).max(axis=-1) <= eps
+        total += float((area * (~covered).mean(axis=1)).sum())
+    return total
 
 
 def _primitive_radii(geom_type: str, size: tuple[float, ...]) -> tuple[float, float]:
@@ -232,7 +273,13 @@ def collided_solid(grain: Grain) -> CollidedSolid:
     pts = np.vstack([np.asarray(v, float) for v, _ in meshes])
     proj = (pts - c) @ dirs.T
     offsets = ConvexHull(pts).equations[:, 3]
-    return CollidedSolid(vol, float(sum(surface_area(v, f) for v, f in meshes)), c, m2, lengths,
+    if len(grain.parts) > 1:
+        if grain not in _UNION_AREA:
+            _UNION_AREA[grain] = union_area(grain.parts)
+        area = _UNION_AREA[grain]
+    else:
+        area = surface_area(*meshes[0])
+    return CollidedSolid(vol, area, c, m2, lengths,
                          proj.max(axis=0) - proj.min(axis=0), dirs, float(np.linalg.norm(pts, axis=1).max()),
                          float(max(-offsets.max(), 0.0)), False)
 
@@ -248,5 +295,5 @@ def collided_pieces(grain: Grain) -> list[tuple[np.ndarray, np.ndarray]]:
 
 __all__ = [
     "face_areas", "surface_area", "volume", "centroid", "second_moment", "inertia_tensor",
-    "principal_axes", "primitive_solid", "CollidedSolid", "collided_solid", "collided_pieces",
+    "principal_axes", "primitive_solid", "union_area", "CollidedSolid", "collided_solid", "collided_pieces",
 ]

@@ -7,7 +7,11 @@ Layout (format ``particula_mj.pack`` version 1)::
     /grains/          one dataset per per-grain column, shape (n,) or (n, k):
                       id, layer, group, shape_id, scale [m], position [m], quaternion (w,x,y,z),
                       volume [m^3], area [m^2], sphericity, equivalent_diameter [m], mass [kg],
-                      density [kg/m^3], active, cemented; attrs group_names (JSON)
+                      density [kg/m^3], active, cemented, principal_axes [m] (n,3), inertia
+                      [kg m^2] (n,3,3); attrs group_names (JSON). Every dataset carries its
+                      units, frame, quaternion order and the geometry it describes as
+                      attributes (DATASET_ATTRS): the per-grain measures are of the collided
+                      solid, the solid MuJoCo simulated
     /shapes/<k>/      unit shape k (target diameter 1 m): vertices, faces (full resolution) and
                       parts/<j>/vertices, faces (convex collision parts, grain frame);
                       attrs kind, primitive (JSON), params (JSON).
@@ -41,6 +45,29 @@ FORMAT_VERSION = 1
 GRAIN_COLUMNS = ("layer", "group", "shape_id", "scale", "position", "quaternion", "volume", "area",
                  "sphericity", "equivalent_diameter", "mass", "density", "active", "cemented")
 CONTACT_COLUMNS = ("pairs", "points", "normals", "normal_force", "tangential_force", "distance")
+OPTIONAL_GRAIN_COLUMNS = ("principal_axes", "inertia")
+"""Per-grain columns written when the pack has them (packs built by a simulation do)."""
+COLLIDED = "collided solid: the geometry MuJoCo simulated (exact primitive, or union of the convex parts)"
+SURFACE = "full-resolution surface mesh (not simulated; scaled like the collided solid)"
+DATASET_ATTRS = {
+    "grains/scale": {"units": "m", "meaning": "target diameter in the sizing mode; unit shape x scale = the grain"},
+    "grains/position": {"units": "m", "frame": "world", "meaning": "centroid of the collided solid"},
+    "grains/quaternion": {"units": "1", "order": "w x y z", "frame": "grain frame to world"},
+    "grains/volume": {"units": "m^3", "geometry": COLLIDED},
+    "grains/area": {"units": "m^2", "geometry": COLLIDED},
+    "grains/sphericity": {"units": "1", "geometry": COLLIDED},
+    "grains/equivalent_diameter": {"units": "m", "geometry": COLLIDED},
+    "grains/mass": {"units": "kg", "geometry": COLLIDED},
+    "grains/density": {"units": "kg/m^3"},
+    "grains/principal_axes": {"units": "m", "geometry": COLLIDED, "meaning": "equal-inertia ellipsoid axes"},
+    "grains/inertia": {"units": "kg m^2", "geometry": COLLIDED, "frame": "grain frame, about the centroid"},
+    "contacts/points": {"units": "m", "frame": "world"},
+    "contacts/normals": {"units": "1", "frame": "world"},
+    "contacts/normal_force": {"units": "N"},
+    "contacts/tangential_force": {"units": "N"},
+    "contacts/distance": {"units": "m", "meaning": "signed gap of the collided solids (negative: penetration)"},
+}
+"""Attributes of the datasets: units, frames, the quaternion order, which geometry."""
 
 
 class NotAPackError(ValueError):
@@ -79,16 +106,22 @@ def save_pack(pack: Pack, path: str | Path) -> Path:
             g.create_dataset("id", data=np.arange(pack.n))
             for name in GRAIN_COLUMNS:
                 g.create_dataset(name, data=np.asarray(getattr(pack, name)), compression="gzip")
+            for name in OPTIONAL_GRAIN_COLUMNS:
+                if getattr(pack, name) is not None:
+                    g.create_dataset(name, data=np.asarray(getattr(pack, name)), compression="gzip")
             g.attrs["group_names"] = json.dumps(list(pack.group_names))
             s = f.create_group("shapes")
             for k, shape in enumerate(pack.shapes):
                 sk = s.create_group(str(k))
-                sk.create_dataset("vertices", data=shape.vertices)
-                sk.create_dataset("faces", data=shape.faces)
+                sk.create_dataset("vertices", data=shape.vertices).attrs.update(units="m (unit shape)", geometry=SURFACE)
+                sk.create_dataset("faces", data=shape.faces).attrs["geometry"] = SURFACE
                 sk.attrs["kind"] = shape.kind
                 sk.attrs["primitive"] = to_json(shape.primitive)
                 sk.attrs["params"] = to_json(dict(shape.params))
                 parts = sk.create_group("parts")
+                parts.attrs["geometry"] = ("convex parts MuJoCo collides (MuJoCo builds their hull from the vertices)"
+                                           if shape.primitive is None else
+                                           "not simulated: the primitive (attribute 'primitive') is")
                 for j, part in enumerate(shape.parts):
                     pj = parts.create_group(str(j))
                     pj.create_dataset("vertices", data=part.vertices)
@@ -105,6 +138,9 @@ def save_pack(pack: Pack, path: str | Path) -> Path:
                     lid.attrs[name] = getattr(pack.lid, name)
             if pack.analysis:
                 f.create_group("analysis").attrs["results"] = to_json(pack.analysis)
+            for name, attrs in DATASET_ATTRS.items():
+                if name in f:
+                    f[name].attrs.update(attrs)
         os.replace(tmp, path)
     except BaseException:
         tmp.unlink(missing_ok=True)
@@ -148,6 +184,7 @@ def load_pack(path: str | Path) -> Pack:
         spec = loads(f.attrs["spec_toml"])
         g = f["grains"]
         cols = {name: g[name][()] for name in GRAIN_COLUMNS}
+        cols.update({name: g[name][()] for name in OPTIONAL_GRAIN_COLUMNS if name in g})
         shapes = []
         for k in range(len(f["shapes"])):
             sk = f["shapes"][str(k)]

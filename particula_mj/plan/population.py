@@ -16,7 +16,7 @@ import numpy as np
 
 from ..grains.distributions import moment, sample_diameters, split_counts
 from ..grains.grain import Grain
-from ..grains.metrics import grain_metrics
+from ..grains.solid import collided_solid
 from ..grains.shapes import make_grain
 from ..pack import ContainerGeometry
 from ..spec import Container, GrainGroup, PackSpec, SpecError
@@ -30,8 +30,9 @@ class Population:
 
     Attributes:
         shapes: unit shapes (target diameter 1 m).
-        shape_volume: (s,) volume of each unit shape, m^3.
-        shape_radius: (s,) bounding radius of each unit shape about its centroid, m.
+        shape_volume: (s,) volume of each unit shape's collided solid, m^3.
+        shape_radius: (s,) bounding radius of each unit shape's collided solid about its
+            centroid, m.
         shape_id: (n,) int into ``shapes``.
         diameter: (n,) target diameter (the scale of the unit shape), m.
         layer: (n,) layer index.
@@ -156,7 +157,7 @@ def plan_population(spec: PackSpec, rng: np.random.Generator | None = None) -> P
             d3[(li, gi)] = moment(group.size, 3)
             est = max(1, math.ceil(spec.grain_count * layer.proportion))
             libs[(li, gi)] = _unit_shapes(group, est, shape_rng)
-            vols[(li, gi)] = float(np.mean([grain_metrics(g).volume for g in libs[(li, gi)]]))
+            vols[(li, gi)] = float(np.mean([collided_solid(g).volume for g in libs[(li, gi)]]))
     counts = _group_counts(spec, vols, d3)
 
     shapes: list[Grain] = []
@@ -195,9 +196,9 @@ def plan_population(spec: PackSpec, rng: np.random.Generator | None = None) -> P
             cols["friction"].append(group.friction)
             cols["restitution"].append(group.restitution)
 
-    metrics = [grain_metrics(g) for g in shapes]
-    shape_volume = np.array([m.volume for m in metrics])
-    shape_radius = np.array([np.linalg.norm(g.vertices, axis=1).max() for g in shapes])
+    solids = [collided_solid(g) for g in shapes]      # what MuJoCo collides
+    shape_volume = np.array([sol.volume for sol in solids])
+    shape_radius = np.array([sol.circumradius for sol in solids])
     arr = {k: np.asarray(v, dtype=int if k in ("shape_id", "layer", "group") else float) for k, v in cols.items()}
     solid = float(np.sum(shape_volume[arr["shape_id"]] * arr["diameter"] ** 3))
     d_max = float(np.max(2 * shape_radius[arr["shape_id"]] * arr["diameter"]))

@@ -17,10 +17,8 @@ median of those cell maxima. A few grains perched on the surface do not move it.
 
 **Solid volume in the region.** Each grain counts as its volume-equivalent sphere (radius
 ``(3V / 4 pi)^(1/3)``), ``V`` the volume of the solid MuJoCo collides (:func:`collision_volumes`:
-the exact primitive, or the sum of the convex parts' hull volumes). That is not always the
-grain's nominal volume: a Perlin grain of amplitude 0.2 capped at 32 hull vertices collides
-as a hull of 0.468 d^3 against its mesh's 0.524 d^3, and counting the mesh volume made the
-interior look 0.08 denser than it is. The share of a sphere of radius ``r`` whose
+the exact primitive, or the sum of the convex parts' hull volumes), which sizing makes the
+grain's nominal volume (:mod:`particula_mj.grains.sizing`). The share of a sphere of radius ``r`` whose
 centre is at ``c`` lying in the slab ``a <= x <= b`` is ``G((b - c) / r) - G((a - c) / r)``
 with ``G(t) = (2 + 3t - t^3) / 4`` on [-1, 1] (clamped outside); the share inside the region
 is the product of the three axes' slab shares (box) or of the radial and vertical shares
@@ -36,8 +34,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import ConvexHull
 
+from ..grains.solid import collided_solid
 from ..pack import ContainerGeometry
 
 WALL_BAND = 2.0
@@ -73,13 +71,9 @@ class Interior:
 
 
 def shape_collision_volume(grain) -> float:
-    """Volume of the solid MuJoCo collides for a unit shape, m^3: the exact primitive, or
-    the sum of its convex parts' hull volumes (exact when the parts do not overlap)."""
-    if grain.primitive is not None or not grain.parts:
-        from ..grains.metrics import grain_metrics
-
-        return float(grain_metrics(grain).volume)
-    return float(sum(ConvexHull(p.vertices).volume for p in grain.parts))
+    """Volume of the solid MuJoCo collides for a unit shape, m^3
+    (:func:`~particula_mj.grains.solid.collided_solid`)."""
+    return float(collided_solid(grain).volume)
 
 
 def collision_volumes(shapes, shape_id: np.ndarray, scale: np.ndarray) -> np.ndarray:

@@ -20,7 +20,8 @@ import numpy as np
 
 from .. import __version__
 from ..errors import LayerNotSettled, RunFailed
-from ..grains.metrics import grain_metrics
+from ..grains.metrics import sphericity
+from ..grains.solid import collided_solid
 from ..pack import LidState, Pack
 from ..scene import builder
 from ..spec import Layer, PackSpec, dumps
@@ -144,8 +145,13 @@ def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.rando
 
 
 def _shape_table(pop: Population) -> dict[str, np.ndarray]:
-    ms = [grain_metrics(g) for g in pop.shapes]
-    return {"area": np.array([m.area for m in ms]), "sphericity": np.array([m.sphericity for m in ms])}
+    """Per unit shape, the collided solid's area, sphericity, principal axes and unit-density
+    inertia (:func:`~particula_mj.grains.solid.collided_solid`)."""
+    solids = [collided_solid(g) for g in pop.shapes]
+    return {"area": np.array([s.area for s in solids]),
+            "sphericity": np.array([sphericity(s.volume, s.area) for s in solids]),
+            "principal_axes": np.array([s.principal_axes for s in solids]),
+            "inertia": np.array([s.inertia for s in solids])}
 
 
 def container_as_filled(spec: PackSpec, sim: Simulation, poses: np.ndarray) -> tuple:
@@ -177,6 +183,8 @@ def assemble_pack(spec: PackSpec, sim: Simulation, provenance: dict, lid: LidSta
         group=pop.group.copy(), group_names=pop.group_names, density=pop.density.copy(), volume=volume,
         area=table["area"][pop.shape_id] * pop.diameter ** 2, sphericity=table["sphericity"][pop.shape_id],
         equivalent_diameter=np.cbrt(6 * volume / math.pi), mass=pop.density * volume,
+        principal_axes=table["principal_axes"][pop.shape_id] * pop.diameter[:, None],
+        inertia=table["inertia"][pop.shape_id] * (pop.density * pop.diameter ** 5)[:, None, None],
         active=sim.status != 4, cemented=sim.status == 3, contacts=contacts, container=container,
         lid=lid, model_xml=settled_model_xml(sim), provenance=provenance)
 
