@@ -259,7 +259,8 @@ def add_sweep_parser(sub) -> None:
     p.add_argument("--workers", type=int, help="processes / dask workers (default: CPU count)")
     p.add_argument("--scheduler", help="dask scheduler address (default: a LocalCluster)")
     p.add_argument("--packs", metavar="DIR", help="also write every pack to this folder")
-    p.add_argument("--wall-band", type=float, default=4.0, help="interior band, mean diameters")
+    p.add_argument("--wall-band", type=float, default=None,
+                   help="interior band, mean diameters (default: adapted to each pack, 1-4)")
     p.add_argument("--out", default="sweep.h5")
     p.add_argument("--seed", type=int)
     p.add_argument("--set", action="append", metavar="KEY=VALUE")

@@ -46,6 +46,8 @@ class Summary:
         max_penetration_over_d: deepest contact / smallest diameter.
         wall_time: s to build the pack.
         path: where the pack was written, or ''.
+        wall_band: interior band used, mean diameters.
+        interior_note: why ``porosity_interior`` is NaN ('' when it is not).
     """
 
     seed: int
@@ -56,6 +58,8 @@ class Summary:
     max_penetration_over_d: float
     wall_time: float
     path: str = ""
+    wall_band: float = math.nan
+    interior_note: str = ""
 
 
 def realization_seed(seed: int, k: int) -> int:
@@ -63,28 +67,32 @@ def realization_seed(seed: int, k: int) -> int:
     return int(np.random.SeedSequence([seed, k]).generate_state(1, dtype=np.uint32)[0])
 
 
-def summarize(pack, wall_time: float, wall_band: float = 4.0, path: str = "") -> Summary:
+def summarize(pack, wall_time: float, wall_band: float | None = None, path: str = "") -> Summary:
     """Porosity (bulk, interior), coordination and penetration of one pack.
 
-    ``wall_band`` (mean diameters) bounds the interior porosity region; coordination counts
-    grains farther than min(wall_band, 1) diameters from walls and top. NaN where the pack is
-    too small to have such an interior."""
+    ``wall_band`` (mean diameters; None: adapted to the pack,
+    :func:`~particula_mj.analysis.porosity.auto_wall_band`) bounds the interior porosity
+    region; coordination counts grains farther than min(band, 1) diameters from walls and
+    top. The interior porosity is NaN, with the reason in ``interior_note``, where the pack
+    has no such interior."""
     from ..analysis.contacts import coordination
-    from ..analysis.porosity import container_region, interior_region, mesh_porosity, top_surface
+    from ..analysis.porosity import auto_wall_band, container_region, interior_region, mesh_porosity, top_surface
 
     top = top_surface(pack)
     bulk = mesh_porosity(pack, container_region(pack, top)).porosity
+    band = auto_wall_band(pack, top) if wall_band is None else float(wall_band)
+    note = ""
     try:
         interior = mesh_porosity(pack, interior_region(pack, wall_band, top)).porosity
-    except ValueError:
-        interior = math.nan
-    coord = coordination(pack, exclude_band=min(wall_band, 1.0), top=top)["mean"]
+    except ValueError as exc:
+        interior, note = math.nan, str(exc)
+    coord = coordination(pack, exclude_band=min(band, 1.0), top=top)["mean"]
     pen = pack.provenance.get("max_penetration", math.nan) / float(pack.scale.min())
     return Summary(int(pack.spec.seed), int(pack.n), float(bulk), float(interior), float(coord), float(pen),
-                   float(wall_time), path)
+                   float(wall_time), path, band, note)
 
 
-def build_one(spec: PackSpec, out_dir: str | None = None, wall_band: float = 4.0) -> Summary:
+def build_one(spec: PackSpec, out_dir: str | None = None, wall_band: float | None = None) -> Summary:
     """Build, summarise and optionally save one pack (runs in a worker)."""
     from .protocol import build_pack
 
@@ -106,7 +114,8 @@ def realization_specs(spec: PackSpec, n: int) -> list[PackSpec]:
 
 
 def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | None = None,
-              scheduler: str | None = None, out_dir: str | None = None, wall_band: float = 4.0) -> list[Summary]:
+              scheduler: str | None = None, out_dir: str | None = None,
+              wall_band: float | None = None) -> list[Summary]:
     """Build every spec on a backend; results in input order.
 
     Args:
@@ -115,7 +124,7 @@ def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | No
         workers: processes (cpu) or LocalCluster workers (dask); default: CPU count.
         scheduler: dask scheduler address; default: a LocalCluster on this machine.
         out_dir: folder to write the packs to (None: not written).
-        wall_band: interior band for the summaries, mean diameters.
+        wall_band: interior band for the summaries, mean diameters (None: adapted to each pack).
     """
     if backend not in BACKENDS:
         raise SpecError("backend", backend, "must be one of " + ", ".join(BACKENDS))
@@ -198,14 +207,24 @@ class SweepTable:
         return rows
 
     def format(self) -> str:
-        """A printable table of the porosity and coordination summaries."""
+        """A printable table of the porosity and coordination summaries: mean +- the 95 %
+        confidence half-width of the mean (Student t over the realizations); 'n/a' where no
+        realization has a value, with the reason below the table."""
         head = f"{self.parameter:>28}  {'bulk porosity':>22}  {'interior porosity':>22}  {'coordination':>18}"
-        lines = [head]
+        lines = ["mean +- 95 % CI half-width over the realizations", head]
         for row in self.to_rows():
             def cell(m, w):
-                return f"{row[m + '_mean']:.4f} +- {row[m + '_ci95']:.4f}".rjust(w)
+                mean, half = row[m + "_mean"], row[m + "_ci95"]
+                if not math.isfinite(mean):
+                    return "n/a".rjust(w)
+                return (f"{mean:.4f} +- {half:.4f}" if math.isfinite(half) else f"{mean:.4f} (one value)").rjust(w)
             lines.append(f"{str(row['value']):>28}  {cell('porosity_bulk', 22)}  {cell('porosity_interior', 22)}  "
                          f"{cell('coordination_mean', 18)}")
+        notes = sorted({n for n in self.meta.get("interior_notes", []) if n})
+        lines += [f"interior porosity n/a: {n}" for n in notes]
+        bands = [b for b in self.meta.get("wall_bands", []) if b is not None and math.isfinite(b)]
+        if bands:
+            lines.append(f"interior wall band: {min(bands):.2f}-{max(bands):.2f} mean diameters")
         return "\n".join(lines)
 
     def save(self, path: str | Path) -> Path:
@@ -267,8 +286,22 @@ def sweep(spec: PackSpec, parameter: str, values: Sequence, realizations: int = 
     raw = {m: np.array([getattr(s, m) for s in flat], float).reshape(len(values), realizations) for m in METRICS}
     seeds = np.array([s.seed for s in flat]).reshape(len(values), realizations)
     meta = {"backend": backend, "wall_time": time.perf_counter() - t, "grain_count": spec.grain_count,
-            "paths": [s.path for s in flat], "base_seed": spec.seed}
-    return SweepTable(parameter, tuple(values), raw, seeds, meta)
+            "paths": [s.path for s in flat], "base_seed": spec.seed,
+            "wall_bands": [s.wall_band for s in flat], "interior_notes": [s.interior_note for s in flat]}
+    return SweepTable(parameter, tuple(_number(v) for v in values), raw, seeds, meta)
+
+
+def _number(v):
+    """A sweep value as a number where it is one (the CLI passes TOML value strings)."""
+    if isinstance(v, str):
+        import tomllib
+
+        try:
+            parsed = tomllib.loads(f"v = {v}")["v"]
+        except tomllib.TOMLDecodeError:
+            return v
+        return parsed if isinstance(parsed, (int, float)) and not isinstance(parsed, bool) else v
+    return v
 
 
 def _toml(v) -> str:

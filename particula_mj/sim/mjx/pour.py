@@ -322,7 +322,7 @@ def _default_impl() -> str:
         return "jax"
 
 
-def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float = 4.0, impl: str | None = None,
+def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float | None = None, impl: str | None = None,
                   max_batch: int | None = None, chunk_time: float = CHUNK_SECONDS,
                   budget: WarpBudget | None = None) -> list:
     """Build every spec with MJX, the realizations of one spec batched; results in input order.
@@ -330,7 +330,7 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
     Args:
         specs: the packs to build (see the module docstring for what batches).
         out_dir: folder to write the packs to (None: not written).
-        wall_band: interior band for the summaries, mean diameters.
+        wall_band: interior band for the summaries, mean diameters (None: adapted to each pack).
         impl: 'warp' (default where JAX sees a GPU) or 'jax' (default elsewhere).
         max_batch: most worlds per batch (None: a whole group of realizations).
         chunk_time: simulated seconds per jitted chunk.
