@@ -52,6 +52,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 from scipy.spatial import ConvexHull, cKDTree
 
+from ..container import half_extent, inset_area, is_round
 from .raster import Grid, PackSolids, check_memory, pack_solids, rasterize
 
 DEFAULT_WALL_BAND = 4.0
@@ -146,11 +147,12 @@ class Region:
                 "radius": self.radius, "volume": self.volume}
 
 
-def _footprint(pack) -> tuple[str, float, float]:
+def _container_region(pack, z0: float, z1: float, inset: float = 0.0) -> Region:
+    """The container's inside between heights z0 and z1, shrunk by ``inset`` m at the walls."""
     c = pack.container
-    if c.kind == "cylinder":
-        return "cylinder", c.size[0] / 2, c.size[0] / 2
-    return "box", c.size[0] / 2, c.size[1] / 2
+    hx, hy = half_extent(c)
+    return Region(c.kind, (float(-hx + inset), float(-hy + inset), float(z0)),
+                  (float(hx - inset), float(hy - inset), float(z1)), float(hx - inset) if is_round(c) else None)
 
 
 def container_region(pack, top: float | None = None) -> Region:
@@ -161,10 +163,7 @@ def container_region(pack, top: float | None = None) -> Region:
         top: height of the top, m (default :func:`top_surface`).
     """
     top = top_surface(pack) if top is None else float(top)
-    kind, hx, hy = _footprint(pack)
-    if kind == "cylinder":
-        return Region.cylinder(hx, 0.0, top)
-    return Region.box((-hx, -hy, 0.0), (hx, hy, top))
+    return _container_region(pack, 0.0, top)
 
 
 def auto_wall_band(pack, top: float | None = None) -> float:
@@ -178,7 +177,7 @@ def auto_wall_band(pack, top: float | None = None) -> float:
     """
     d = mean_diameter(pack)
     top = top_surface(pack) if top is None else float(top)
-    _, hx, hy = _footprint(pack)
+    hx, hy = half_extent(pack.container)
     extent = min(2 * min(hx, hy), top) / d
     return float(min(DEFAULT_WALL_BAND, max(MIN_WALL_BAND, AUTO_BAND_SHARE * extent)))
 
@@ -206,7 +205,7 @@ def interior_region(pack, wall_band: float | None = None, top: float | None = No
     tb = wall_band if top_band is None else top_band
     if min(wall_band, fb, tb) < 0:
         raise ValueError(f"wall_band = {wall_band!r}: bands must be >= 0 mean diameters")
-    kind, hx, hy = _footprint(pack)
+    hx, hy = half_extent(pack.container)
     z0, z1 = fb * d, top - tb * d
     w = wall_band * d
     if z1 <= z0 or min(hx, hy) <= w:
@@ -220,9 +219,7 @@ def interior_region(pack, wall_band: float | None = None, top: float | None = No
         raise ValueError(
             f"no interior region: wall_band = {wall_band!r} (floor_band {fb!r}, top_band {tb!r}) mean diameters "
             f"leaves nothing, {size}; use a band < {lim:.3g}")
-    if kind == "cylinder":
-        return Region.cylinder(hx - w, z0, z1)
-    return Region.box((-hx + w, -hy + w, z0), (hx - w, hy - w, z1))
+    return _container_region(pack, z0, z1, w)
 
 
 def top_surface(pack, threshold: float = 0.5, smoothing: float = 1.0) -> float:
@@ -239,8 +236,7 @@ def top_surface(pack, threshold: float = 0.5, smoothing: float = 1.0) -> float:
     deq = np.asarray(pack.equivalent_diameter, float)[act]
     r = np.where(np.isfinite(vol) & (vol > 0), np.cbrt(3 * vol / (4 * np.pi)), deq / 2)
     zc = np.asarray(pack.position, float)[act, 2]
-    kind, hx, hy = _footprint(pack)
-    area = math.pi * hx * hx if kind == "cylinder" else 4 * hx * hy
+    area = inset_area(pack.container, 0.0)
     dz = d / 20
     z = np.arange(0.0, (zc + r).max() + (smoothing + 0.1) * d, dz)
     prof = np.zeros(len(z))

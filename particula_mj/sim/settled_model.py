@@ -44,6 +44,7 @@ import numpy as np
 
 from ..scene import builder
 from .cpu import RELEASED, Simulation
+from .settle import tick_steps
 
 KEYFRAME = "settled"
 """Name of keyframe 0 of a pack's model."""
@@ -53,8 +54,6 @@ REOPEN_TOLERANCE = 0.005
 """Largest displacement in that time for the pack to count as at rest, in grain diameters."""
 REOPEN_ROUNDS = 2
 """Rounds of replaying before the run gives up (and reports the displacement)."""
-TICK = 0.01
-"""Simulated time between checks while replaying, s."""
 
 
 def _wake_all(m: mujoco.MjModel, d: mujoco.MjData) -> None:
@@ -79,7 +78,7 @@ def settle_for_reopening(sim: Simulation) -> dict:
         return out
     diameter = sim.pop.diameter[live]
     trees = m.body_treeid[sim.body[live]]
-    nstep = max(1, int(round(TICK / m.opt.timestep)))
+    nstep = tick_steps(sim.opts)
     t_start = d.time
     for k in range(REOPEN_ROUNDS):
         start = (d.qpos.copy(), d.act.copy(), d.ctrl.copy())

@@ -56,7 +56,7 @@ WALL_CLEARANCE = 0.02
 """Staging lattice clearance from the walls, in largest grain diameters."""
 
 
-# --- device side: numpy, mujoco, jax only---------------------------------------------------------
+# --- device side: numpy, mujoco, jax only ---------------------------------------------------
 
 @dataclass
 class PourResult:
@@ -242,13 +242,6 @@ class BatchPlan:
         return int(self.specs[0].seed) if random else None
 
 
-def _footprint(container, clearance: float) -> tuple[float, float]:
-    if container.kind == "cylinder":
-        h = container.size[0] / 2 / math.sqrt(2) - clearance
-        return h, h
-    return container.size[0] / 2 - clearance, container.size[1] / 2 - clearance
-
-
 def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> BatchPlan:
     """Build the scene of a batch of specs that differ only by seed and stage every world.
 
@@ -256,10 +249,11 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
         ValueError: a spec that does not batch (:func:`check_batchable`), specs that differ by
             more than the seed, or a pair of geoms ``impl`` cannot collide.
     """
+    from ...container import lattice_half_extent
     from ...scene import builder
     from ..cpu import Simulation
     from ...plan.population import plan_population
-    from ..protocol import new_pack_scene
+    from ..assemble import new_pack_scene
 
     specs = list(specs)
     for s in specs:
@@ -277,7 +271,7 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
     mjx_model.opt.enableflags &= ~int(mujoco.mjtEnableBit.mjENBL_SLEEP)
     check_mjx_compatible(mjx_model, impl)
     d_max = float(2 * pop.radius.max())
-    half = _footprint(pop.container, WALL_CLEARANCE * d_max)
+    half = lattice_half_extent(pop.container, WALL_CLEARANCE * d_max)
     drop = opts.drop_height * float(pop.diameter.mean())
     lay = grain_layout(mjx_model)
     spacing = STAGING_SPACING if spacing is None else spacing
@@ -295,21 +289,17 @@ def finish_packs(plan: BatchPlan, qpos: np.ndarray, provenance: dict | None = No
     (float64, every grain awake), assembled and checked as the CPU pour's packs.
 
     Raises:
-        RuntimeError: a grain ended outside the container (``check_pack``).
+        RunFailed: a grain ended outside the container (``check_pack``).
     """
-    from ... import __version__
-    from ..protocol import assemble_pack, check_pack
+    from ..assemble import finish_pack, provenance as base_provenance
 
     sim = plan.sim
     packs = []
     for w, spec in enumerate(plan.specs):
         sim.reset_state(qpos[w])
-        prov = {"seed": spec.seed, "particula_mj": __version__, "mujoco": mujoco.__version__,
-                "numpy": np.__version__, "solver": plan.opts.to_dict(), "backend": "mjx", "world": w,
-                "batch_size": plan.nworld, "shape_library_seed": plan.shape_library_seed, **(provenance or {})}
-        pack = assemble_pack(spec, sim, prov, None)
-        prov.update(check_pack(pack, plan.pop.radius))
-        packs.append(pack)
+        prov = base_provenance(spec, plan.opts, "mjx", world=w, batch_size=plan.nworld,
+                               shape_library_seed=plan.shape_library_seed, **(provenance or {}))
+        packs.append(finish_pack(spec, sim, prov))
     return packs
 
 
