@@ -172,7 +172,11 @@ def _write_mesh(grain, path: Path, geometry: str) -> None:
 
     pieces = collided_pieces(grain) if geometry == "collided" else [(grain.vertices, grain.faces)]
     path.parent.mkdir(parents=True, exist_ok=True)
-    trimesh.util.concatenate([trimesh.Trimesh(v, f, process=False) for v, f in pieces]).export(str(path))
+    from .io._atomic import atomic_path
+
+    mesh = trimesh.util.concatenate([trimesh.Trimesh(v, f, process=False) for v, f in pieces])
+    with atomic_path(path) as tmp:
+        mesh.export(str(tmp), file_type=path.suffix.lstrip(".").lower())
 
 
 def _grain_record(grain, metrics, seed: int, path: Path | None) -> dict:
@@ -270,7 +274,7 @@ def _add_sweep_parser(sub) -> None:
 
 
 def _add_render_parser(sub) -> None:
-    from .render import add_render_parser
+    from .render.cli import add_render_parser
 
     add_render_parser(sub)
 
