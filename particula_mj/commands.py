@@ -171,7 +171,7 @@ def cmd_export(args: argparse.Namespace) -> int:
         from .io.voxels import export_voxels
 
         written = export_voxels(pack, out, voxels_per_diameter=args.voxels_per_diameter, voxel_size=args.voxel_size,
-                                labels=args.labels)
+                                labels=args.labels, region=args.region)
     elif args.what == "results-dat":
         from .io.particula.results import write_results_dat
 
@@ -226,7 +226,11 @@ def add_export_parser(sub) -> None:
                         "'collision' the stored convex parts")
     p.add_argument("--voxels-per-diameter", type=float, default=10.0)
     p.add_argument("--voxel-size", type=float, help="voxel edge, m (overrides --voxels-per-diameter)")
-    p.add_argument("--labels", action="store_true", help="voxels: write the label image (grain id per voxel)")
+    p.add_argument("--labels", action="store_true",
+                   help="voxels: also write the label image (grain id per voxel), as <stem>.labels.<suffix>")
+    p.add_argument("--region", choices=["pack", "container", "interior", "grains"], default="pack",
+                   help="voxels: what the image covers: the pack, floor to top surface (default); the whole "
+                        "container; the interior region of the porosity analysis; up to the highest grain")
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(handler=cmd_export)
 

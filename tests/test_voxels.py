@@ -34,7 +34,7 @@ def test_pore_convention_and_porosity(pack):
 
 def test_label_counts_match_grain_volumes(pack):
     # tolerance: each grain within 2 %, the total within 0.2 % at 20 voxels per diameter
-    im = voxelize(pack, 20, offset="random", seed=1)
+    im = voxelize(pack, 20, offset="random", seed=1, region="grains")    # every grain whole
     counts = im.grain_voxel_counts(pack.n)
     rel = counts * im.voxel_size**3 / pack.volume - 1
     assert np.abs(rel).max() < 0.02
@@ -86,7 +86,7 @@ def test_formats_round_trip(tmp_path, pack):
         assert back.voxel_size == pytest.approx(im.voxel_size)
         assert np.allclose(back.origin, im.origin)
         assert all(f.exists() for f in files)
-    meta = json.loads((tmp_path / "img.json").read_text())
+    meta = json.loads((tmp_path / "img.tif.json").read_text())
     assert meta["voxel_size"] == pytest.approx(im.voxel_size) and meta["axes"] == "ZYX"
     assert "PoreSpy" in meta["pore_convention"]
     import tifffile
@@ -119,7 +119,7 @@ def test_memory_cap_and_bad_input(tmp_path, pack):
         load_voxels(tmp_path / "none.npy")
     im = voxelize(pack, 5, labels=False)
     save_voxels(im, tmp_path / "a.npy")
-    (tmp_path / "a.json").unlink()
+    (tmp_path / "a.npy.json").unlink()
     with pytest.raises(ValueError, match="sidecar"):
         load_voxels(tmp_path / "a.npy")
 
@@ -145,3 +145,79 @@ def test_random_offsets_are_unbiased(pack):
         phis.append(im.porosity)
     assert len(set(phis)) > 1
     assert np.mean(phis) == pytest.approx(exact, abs=3 * np.std(phis) / np.sqrt(6) + 2e-3)
+
+
+# -- issue 14: what the image covers, the cylinder mask, the voxel size in the files ---------
+
+def test_default_image_covers_the_pack_floor_to_top_surface(pack):
+    from particula_mj.analysis.porosity import container_region, interior_region, top_surface
+
+    im = voxelize(pack, 8)
+    top = top_surface(pack)
+    h = im.voxel_size
+    assert im.meta["region"] == "pack" and im.mask is None
+    assert im.origin[2] == pytest.approx(0.0, abs=h) and im.origin[2] + im.shape[2] * h == pytest.approx(top, abs=h)
+    hx = pack.container.size[0] / 2
+    assert im.origin[0] == pytest.approx(-hx, abs=h) and im.origin[0] + im.shape[0] * h == pytest.approx(hx, abs=h)
+    # its porosity is the pack's (container below the top surface), not diluted by the air above
+    assert im.porosity == pytest.approx(mesh_porosity(pack, container_region(pack, top)).porosity, abs=0.01)
+    tall = voxelize(pack, 8, region="container")
+    assert tall.shape[2] * h == pytest.approx(pack.container.size[2], abs=h)
+    inner = voxelize(pack, 8, region="interior")
+    reg = interior_region(pack)
+    assert inner.origin[0] == pytest.approx(reg.lower[0], abs=h) and inner.meta["region_geometry"]["kind"] == "box"
+    with pytest.raises(ValueError, match="region = 'top': must be one of"):
+        voxelize(pack, 8, region="top")
+
+
+@pytest.mark.parametrize("name", ["pack.npy", "pack.tif"])
+def test_cylinder_export_round_trips_with_its_mask(tmp_path, name):
+    """A cylinder image carries a mask of the inside; the plain-numpy porosity inside the mask
+    (what PoreSpy users compute, ``pore[mask].mean()``) equals the sidecar's porosity."""
+    p = random_sphere_pack(150, container_kind="cylinder", seed=0)
+    files = export_voxels(p, tmp_path / name, 8)
+    stem, suffix = name.split(".")
+    expected = {f"{stem}.{suffix}", f"{stem}.labels.{suffix}", f"{stem}.mask.{suffix}"}
+    assert {f.name for f in files} == expected | {f + ".json" for f in expected}   # one sidecar per file
+    load = np.load if suffix == "npy" else (lambda f: __import__("tifffile").imread(f).transpose(2, 1, 0))
+    pore = load(tmp_path / name).astype(bool)
+    mask = load(tmp_path / f"{stem}.mask.{suffix}").astype(bool)
+    side = json.loads((tmp_path / f"{name}.json").read_text())
+    assert side["content"] == "pore" and side["files"]["mask"] == f"{stem}.mask.{suffix}"
+    assert np.count_nonzero(pore & mask) / np.count_nonzero(mask) == pytest.approx(side["porosity"], abs=1e-12)
+    assert not mask.all() and not pore[~mask].any()            # outside the wall: solid, masked out
+    assert pore.mean() < side["porosity"]                      # unmasked, the wall reads as solid
+    back = load_voxels(tmp_path / name)
+    im = voxelize(p, 8)
+    assert (back.pore == im.pore).all() and (back.mask == im.mask).all() and (back.labels == im.labels).all()
+    assert back.porosity == pytest.approx(side["porosity"], abs=1e-12)
+    assert (back.labels[~back.mask] == -1).all()
+
+
+def test_tiff_carries_the_voxel_size(tmp_path, pack):
+    tifffile = pytest.importorskip("tifffile")
+    im = voxelize(pack, 8)
+    export_voxels(pack, tmp_path / "v.tif", 8)
+    um = im.voxel_size * 1e6
+    with tifffile.TiffFile(tmp_path / "v.tif") as t:
+        assert t.imagej_metadata["spacing"] == pytest.approx(um) and t.imagej_metadata["unit"] == "um"
+        num, den = t.pages[0].tags["XResolution"].value
+        assert den / num == pytest.approx(um, rel=1e-6)                  # micrometres per pixel
+    with tifffile.TiffFile(tmp_path / "v.labels.tif") as t:
+        num, den = t.pages[0].tags["XResolution"].value
+        assert t.pages[0].tags["ResolutionUnit"].value == 3               # centimetre
+        assert den / num == pytest.approx(im.voxel_size * 100, rel=1e-6)
+    assert json.loads((tmp_path / "v.tif.json").read_text())["voxel_size"] == pytest.approx(im.voxel_size)
+
+
+def test_cli_export_names_and_region(tmp_path):
+    from particula_mj.cli import main
+
+    pack = random_sphere_pack(120, seed=2)
+    pack.save(tmp_path / "p.h5")
+    assert main(["export", str(tmp_path / "p.h5"), "voxels", "--out", str(tmp_path / "pack.npy"), "--labels",
+                 "--region", "container", "--voxels-per-diameter", "6", "--quiet"]) == 0
+    names = sorted(f.name for f in tmp_path.iterdir() if f.name != "p.h5")
+    assert names == ["pack.labels.npy", "pack.labels.npy.json", "pack.npy", "pack.npy.json"]
+    assert json.loads((tmp_path / "pack.npy.json").read_text())["region"] == "container"
+    assert json.loads((tmp_path / "pack.labels.npy.json").read_text())["content"] == "labels"

@@ -2,11 +2,18 @@
 
 Conventions (also written into every file's metadata):
 
-* **pore image**: boolean, ``True`` = pore, ``False`` = solid (PoreSpy's convention, so
-  ``porespy.metrics.porosity(im)`` works directly). Voxels outside a cylindrical container
-  (inside its bounding box) are solid, as the container wall would be.
+* **region**: by default the image covers the pack: the container's inside from the floor
+  to the pack's top surface (``region='pack'``); ``'container'`` takes the container up to
+  its height, ``'interior'`` the interior region of the porosity analysis (wall band adapted
+  to the pack), ``'grains'`` the container up to the highest grain top.
+* **pore image**: boolean, ``True`` = pore, ``False`` = solid (PoreSpy's convention). Voxels
+  outside a cylindrical region (inside its bounding box) are solid, as the wall would be.
+* **mask** (cylindrical regions): boolean, ``True`` = inside the region. Porosity is the pore
+  fraction inside the mask, ``pore[mask].mean()`` (a box's mask is every voxel); that is the
+  sidecar's ``porosity``. ``porespy.metrics.porosity(pore)`` counts the voxels outside the wall
+  as solid and so reads lower in a cylinder.
 * **label image**: int32, ``0`` = pore, ``k >= 1`` = grain index ``k - 1`` (the row in the
-  pack's grain table), ``-1`` = outside the container (cylinders). Where two grains overlap
+  pack's grain table), ``-1`` = outside the region (cylinders). Where two grains overlap
   the higher grain index wins.
 * **axes**: arrays are indexed ``[ix, iy, iz]`` (x, y, z) in memory, ``.npy`` and HDF5;
   TIFF stacks are written ``[iz, iy, ix]`` (one page per horizontal slice, bottom first, as
@@ -14,6 +21,12 @@ Conventions (also written into every file's metadata):
 * **geometry**: voxel ``(i, j, k)`` is the cube of edge ``voxel_size`` (m) whose lower
   corner is ``origin + (i, j, k) * voxel_size``; it is solid iff its centre lies inside a
   grain as MuJoCo collided it (see :mod:`particula_mj.analysis.raster`).
+* **files**: ``pack.npy`` (or ``.tif``) holds the pore image, ``pack.labels.npy`` the labels,
+  ``pack.mask.npy`` the mask; each file has its own sidecar ``<file>.json`` (``pack.npy.json``,
+  ...) with the voxel size, origin, conventions, porosity and the names of its siblings.
+  TIFF stacks carry the voxel size too: the pore and mask stacks are ImageJ hyperstacks
+  (``spacing`` and X/Y resolution in micrometres), the int32 label stack has the X/Y
+  resolution in pixels per centimetre.
 
 Each grain is rasterised only inside its bounding box, so memory is the output arrays
 (1 byte per voxel, + 4 with labels) and nothing per grain over the whole domain; a grid
@@ -28,13 +41,15 @@ from pathlib import Path
 
 import numpy as np
 
-from ..container import half_extent
 from ._atomic import atomic_path, write_text
 from ..analysis.porosity import DEFAULT_MAX_BYTES, mean_diameter, top_surface
 from ..analysis.raster import Grid, check_memory, pack_solids, rasterize
 
 PORE_CONVENTION = "True (1) = pore, False (0) = solid (PoreSpy convention)"
-LABEL_CONVENTION = "0 = pore, k >= 1 = grain index k - 1, -1 = outside the container"
+LABEL_CONVENTION = "0 = pore, k >= 1 = grain index k - 1, -1 = outside the region (cylinder)"
+MASK_CONVENTION = "True (1) = inside the imaged region; porosity = pore fraction inside the mask"
+REGIONS = ("pack", "container", "interior", "grains")
+"""What the default box of an image covers (see the module docstring)."""
 FORMATS = {".npy": "npy", ".h5": "hdf5", ".hdf5": "hdf5", ".tif": "tiff", ".tiff": "tiff"}
 
 
@@ -47,7 +62,8 @@ class VoxelImage:
         labels: (nx, ny, nz) int32 grain labels (see module docstring) or None.
         voxel_size: voxel edge, m.
         origin: (3,) lower corner of voxel (0, 0, 0), m.
-        meta: extra metadata (mean diameter, voxels per diameter, offset, ...).
+        meta: extra metadata (mean diameter, voxels per diameter, offset, region, ...).
+        mask: (nx, ny, nz) bool, True inside a cylindrical region; None: every voxel.
     """
 
     pore: np.ndarray
@@ -55,6 +71,7 @@ class VoxelImage:
     voxel_size: float
     origin: tuple[float, float, float]
     meta: dict
+    mask: np.ndarray | None = None
 
     @property
     def shape(self) -> tuple[int, int, int]:
@@ -62,10 +79,9 @@ class VoxelImage:
 
     @property
     def porosity(self) -> float:
-        """Pore fraction of the voxels inside the container."""
-        if self.labels is not None:
-            inside = self.labels >= 0
-            return float(np.count_nonzero(self.pore & inside) / max(np.count_nonzero(inside), 1))
+        """Pore fraction of the voxels inside the mask (every voxel without one)."""
+        if self.mask is not None:
+            return float(np.count_nonzero(self.pore & self.mask) / max(np.count_nonzero(self.mask), 1))
         return float(np.count_nonzero(self.pore) / self.pore.size)
 
     def grain_voxel_counts(self, n: int | None = None) -> np.ndarray:
@@ -80,7 +96,8 @@ class VoxelImage:
         return {
             "voxel_size": self.voxel_size, "units": "m", "origin": list(self.origin),
             "shape": list(self.shape), "pore_convention": PORE_CONVENTION,
-            "label_convention": LABEL_CONVENTION, "porosity": self.porosity, **self.meta,
+            "label_convention": LABEL_CONVENTION, "mask_convention": MASK_CONVENTION,
+            "porosity": self.porosity, **self.meta,
         }
 
 
@@ -99,22 +116,23 @@ def _resolution(pack, voxels_per_diameter, voxel_size) -> tuple[float, float, fl
     return h, d / h, d
 
 
-def _bounds(pack, solids, crop: str):
+def image_region(pack, solids, region: str):
+    """The :class:`~particula_mj.analysis.porosity.Region` an image covers by default."""
+    from ..analysis.porosity import container_region, interior_region
+
     c = pack.container
-    hx, hy = half_extent(c)
-    if crop == "grains":
-        z1 = float(solids.upper[:, 2].max()) if solids.n else c.size[2]
-    elif crop == "top":
-        z1 = top_surface(pack)
-    elif crop == "container":
-        z1 = c.size[2]
-    else:
-        raise ValueError(f"crop = {crop!r}: must be 'grains', 'top' or 'container'")
-    return np.array([-hx, -hy, 0.0]), np.array([hx, hy, z1])
+    if region == "pack":
+        return container_region(pack, top_surface(pack))
+    if region == "interior":
+        return interior_region(pack)
+    if region in ("container", "grains"):
+        top = c.size[2] if region == "container" else (float(solids.upper[:, 2].max()) if solids.n else c.size[2])
+        return container_region(pack, top)
+    raise ValueError(f"region = {region!r}: must be one of {', '.join(map(repr, REGIONS))}")
 
 
 def voxelize(pack, voxels_per_diameter: float | None = None, voxel_size: float | None = None, *,
-             bounds=None, crop: str = "grains", labels: bool = True, offset=None, seed: int | None = None,
+             bounds=None, region: str = "pack", labels: bool = True, offset=None, seed: int | None = None,
              include_inactive: bool = False, max_bytes: float = DEFAULT_MAX_BYTES) -> VoxelImage:
     """Rasterise a pack into a pore image (and a label image).
 
@@ -122,10 +140,11 @@ def voxelize(pack, voxels_per_diameter: float | None = None, voxel_size: float |
         pack: the pack.
         voxels_per_diameter: voxels per mean (volume-equivalent) diameter (default 20).
         voxel_size: voxel edge in m instead.
-        bounds: ``(lower, upper)`` corners of the imaged box, m; default the container's
-            footprint from the floor up to ``crop``.
-        crop: top of the default box: 'grains' (highest grain top), 'top' (the pack's top
-            surface, :func:`~particula_mj.analysis.porosity.top_surface`) or 'container'.
+        bounds: ``(lower, upper)`` corners of an imaged box, m (overrides ``region``).
+        region: what the image covers: 'pack' (default: the container's inside from the
+            floor to the pack's top surface), 'container' (up to the container's height),
+            'interior' (the porosity analysis's interior region) or 'grains' (up to the
+            highest grain top). A cylindrical region gets a mask of its inside.
         labels: also build the label image (4 more bytes per voxel).
         offset: (3,) fractions in [0, 1) placing the first voxel centre at
             ``lower + offset * voxel_size``; default 0.5 (voxels tile the box); 'random'
@@ -142,8 +161,10 @@ def voxelize(pack, voxels_per_diameter: float | None = None, voxel_size: float |
     """
     h, vpd, d = _resolution(pack, voxels_per_diameter, voxel_size)
     solids = pack_solids(pack, include_inactive=include_inactive)
+    reg = None
     if bounds is None:
-        lower, upper = _bounds(pack, solids, crop)
+        reg = image_region(pack, solids, region)
+        lower, upper = np.asarray(reg.lower, float), np.asarray(reg.upper, float)
     else:
         lower, upper = (np.asarray(b, float) for b in bounds)
         if lower.shape != (3,) or upper.shape != (3,) or not (upper > lower).all():
@@ -167,16 +188,22 @@ def voxelize(pack, voxels_per_diameter: float | None = None, voxel_size: float |
         pore = np.zeros(grid.shape, bool)
         rasterize(solids, grid, solid=pore)
         np.logical_not(pore, out=pore)
-    if pack.container.kind == "cylinder":
-        x, y = grid.centres(0), grid.centres(1)
-        out = x[:, None] ** 2 + y[None, :] ** 2 > (pack.container.size[0] / 2) ** 2
-        pore[out] = False
+    mask = None
+    if reg is not None and reg.kind == "cylinder":
+        ax, ay = reg.axis
+        x, y = grid.centres(0) - ax, grid.centres(1) - ay
+        inside = x[:, None] ** 2 + y[None, :] ** 2 <= reg.radius ** 2
+        mask = np.broadcast_to(inside[:, :, None], grid.shape).copy()
+        pore[~inside] = False
         if lab is not None:
-            lab[out] = -1
+            lab[~inside] = -1
     meta = {"mean_diameter": d, "voxels_per_diameter": vpd, "offset": [float(v) for v in off],
             "container": pack.container.kind, "n_grains": int(solids.n),
+            "region": region if reg is not None else "bounds",
+            "region_geometry": reg.to_dict() if reg is not None else {"kind": "box", "lower": lower.tolist(),
+                                                                      "upper": upper.tolist()},
             "geometry": "MuJoCo collision solids (primitives or convex parts), voxel centres sampled"}
-    return VoxelImage(pore, lab, h, tuple(float(v) for v in grid.origin), meta)
+    return VoxelImage(pore, lab, h, tuple(float(v) for v in grid.origin), meta, mask)
 
 
 def _format(path: Path, fmt: str | None) -> str:
@@ -190,18 +217,43 @@ def _format(path: Path, fmt: str | None) -> str:
     return FORMATS[path.suffix.lower()]
 
 
-def _sibling(path: Path, tag: str, suffix: str | None = None) -> Path:
-    return path.with_name(f"{path.stem}{tag}{suffix or path.suffix}")
+def sibling(path: Path, content: str) -> Path:
+    """File of ``content`` ('pore', 'labels', 'mask') next to the pore image ``path``:
+    ``pack.npy``, ``pack.labels.npy``, ``pack.mask.npy``."""
+    return path if content == "pore" else path.with_name(f"{path.stem}.{content}{path.suffix}")
+
+
+def sidecar(path: Path) -> Path:
+    """The metadata file of an exported image file: ``<file>.json``."""
+    return path.with_name(path.name + ".json")
+
+
+def _tiff(path: Path, data: np.ndarray, voxel_size: float) -> None:
+    """A z-stack (pages = horizontal slices, bottom first) with the voxel size in it."""
+    import tifffile
+
+    um = voxel_size * 1e6
+    stack = np.ascontiguousarray(data.transpose(2, 1, 0))
+    if stack.dtype == bool:
+        stack = stack.astype(np.uint8)
+    if stack.dtype == np.uint8:        # ImageJ hyperstack: spacing and resolution in micrometres
+        tifffile.imwrite(path, stack, imagej=True, resolution=(1 / um, 1 / um),
+                         metadata={"axes": "ZYX", "spacing": um, "unit": "um"})
+    else:                              # int32 labels: plain TIFF, resolution in pixels per cm
+        cm = voxel_size * 100
+        tifffile.imwrite(path, stack, photometric="minisblack", resolution=(1 / cm, 1 / cm),
+                         resolutionunit="CENTIMETER", metadata={"axes": "ZYX", "spacing_m": voxel_size})
 
 
 def save_voxels(image: VoxelImage, path: str | Path, fmt: str | None = None, dataset: str = "voxels",
                 compression: str | None = "gzip") -> list[Path]:
     """Write a voxel image.
 
-    * ``.npy``: ``<stem>.npy`` (pore, bool), ``<stem>_labels.npy`` (int32), ``<stem>.json``.
-    * ``.tif``/``.tiff``: ``<stem>.tif`` (pore, uint8 0/1, pages = z slices),
-      ``<stem>_labels.tif`` (int32), ``<stem>.json``.
-    * ``.h5``/``.hdf5``: group ``dataset`` with datasets ``pore`` (bool) and ``labels``,
+    * ``.npy``: ``<stem>.npy`` (pore, bool), ``<stem>.labels.npy`` (int32), ``<stem>.mask.npy``
+      (bool, cylinders), each with its sidecar ``<file>.json``.
+    * ``.tif``/``.tiff``: the same names with the TIFF suffix (pore and mask uint8 0/1, pages =
+      z slices, voxel size in the TIFF), each with its sidecar ``<file>.json``.
+    * ``.h5``/``.hdf5``: group ``dataset`` with datasets ``pore`` (bool), ``labels``, ``mask``,
       metadata as group attributes; the file is opened in append mode, so the image can go
       into an existing pack file (an existing group of that name is replaced).
 
@@ -219,7 +271,8 @@ def save_voxels(image: VoxelImage, path: str | Path, fmt: str | None = None, dat
     fmt = _format(path, fmt)
     path.parent.mkdir(parents=True, exist_ok=True)
     meta = image.metadata()
-    written = []
+    arrays = {"pore": image.pore, "labels": image.labels, "mask": image.mask}
+    arrays = {k: v for k, v in arrays.items() if v is not None}
     if fmt == "hdf5":
         import h5py
 
@@ -227,45 +280,31 @@ def save_voxels(image: VoxelImage, path: str | Path, fmt: str | None = None, dat
             if dataset in f:
                 del f[dataset]
             g = f.create_group(dataset)
-            g.create_dataset("pore", data=image.pore, compression=compression)
-            if image.labels is not None:
-                g.create_dataset("labels", data=image.labels, compression=compression)
+            for name, data in arrays.items():
+                g.create_dataset(name, data=data, compression=compression)
             for k, v in meta.items():
                 g.attrs[k] = json.dumps(v) if isinstance(v, (dict, list)) else v
             g.attrs["axes"] = "XYZ"
         return [path]
-    files = {"pore": path.name}
-    if fmt == "npy":
-        with atomic_path(path) as tmp, open(tmp, "wb") as fh:
-            np.save(fh, image.pore)
-        written.append(path)
-        if image.labels is not None:
-            lp = _sibling(path, "_labels")
-            with atomic_path(lp) as tmp, open(tmp, "wb") as fh:
-                np.save(fh, image.labels)
-            written.append(lp)
-            files["labels"] = lp.name
-        axes = "XYZ"
-    else:
+    if fmt == "tiff":
         try:
-            import tifffile
+            import tifffile  # noqa: F401
         except ImportError as exc:  # optional dependency
             raise ImportError("writing TIFF stacks needs tifffile (pip install tifffile)") from exc
-        with atomic_path(path) as tmp:
-            tifffile.imwrite(tmp, np.ascontiguousarray(image.pore.transpose(2, 1, 0)).astype(np.uint8),
-                             photometric="minisblack", metadata={"axes": "ZYX"})
-        written.append(path)
-        if image.labels is not None:
-            lp = _sibling(path, "_labels")
-            with atomic_path(lp) as tmp:
-                tifffile.imwrite(tmp, np.ascontiguousarray(image.labels.transpose(2, 1, 0)),
-                                 photometric="minisblack", metadata={"axes": "ZYX"})
-            written.append(lp)
-            files["labels"] = lp.name
-        axes = "ZYX"
-    side = _sibling(path, "", ".json")
-    write_text(side, json.dumps({**meta, "axes": axes, "files": files}, indent=2))
-    written.append(side)
+    files = {name: sibling(path, name).name for name in arrays}
+    written = []
+    for name, data in arrays.items():
+        target = sibling(path, name)
+        with atomic_path(target) as tmp:
+            if fmt == "npy":
+                with open(tmp, "wb") as fh:
+                    np.save(fh, data)
+            else:
+                _tiff(tmp, data, image.voxel_size)
+        side = sidecar(target)
+        write_text(side, json.dumps({**meta, "content": name, "axes": "XYZ" if fmt == "npy" else "ZYX",
+                                     "files": files}, indent=2))
+        written += [target, side]
     return written
 
 
@@ -280,7 +319,7 @@ def export_voxels(pack, path: str | Path, voxels_per_diameter: float | None = No
         voxels_per_diameter, voxel_size, labels: see :func:`voxelize`.
         fmt: format override.
         dataset: HDF5 group name.
-        **kwargs: more :func:`voxelize` options (bounds, crop, offset, seed, max_bytes).
+        **kwargs: more :func:`voxelize` options (region, bounds, offset, seed, max_bytes).
 
     Returns:
         The files written.
@@ -311,25 +350,30 @@ def load_voxels(path: str | Path, dataset: str = "voxels") -> VoxelImage:
             meta = {k: (json.loads(v) if isinstance(v, str) and v[:1] in "[{" else v) for k, v in g.attrs.items()}
             pore = g["pore"][()]
             lab = g["labels"][()] if "labels" in g else None
+            mask = g["mask"][()] if "mask" in g else None
     else:
-        side = _sibling(path, "", ".json")
+        side = sidecar(path)
         if not side.is_file():
             raise ValueError(f"{str(path)!r}: sidecar {side.name!r} with the voxel size is missing")
         meta = json.loads(side.read_text())
-        lp = path.with_name(meta.get("files", {}).get("labels", "")) if "labels" in meta.get("files", {}) else None
+        files = {k: path.with_name(v) for k, v in meta.get("files", {}).items()}
         if fmt == "npy":
-            pore = np.load(path)
-            lab = np.load(lp) if lp else None
+            read = np.load
         else:
             import tifffile
 
-            pore = tifffile.imread(path).transpose(2, 1, 0).astype(bool)
-            lab = tifffile.imread(lp).transpose(2, 1, 0) if lp else None
+            def read(p):
+                return tifffile.imread(p).transpose(2, 1, 0)
+        pore = read(files.get("pore", path)).astype(bool)
+        lab = read(files["labels"]) if "labels" in files else None
+        mask = read(files["mask"]).astype(bool) if "mask" in files else None
     extra = {k: v for k, v in meta.items() if k not in ("voxel_size", "origin", "shape", "units", "files", "axes",
-                                                        "pore_convention", "label_convention", "porosity")}
+                                                        "pore_convention", "label_convention", "mask_convention",
+                                                        "porosity", "content")}
     return VoxelImage(np.asarray(pore, bool), None if lab is None else np.asarray(lab, np.int32),
-                      float(meta["voxel_size"]), tuple(float(v) for v in meta["origin"]), extra)
+                      float(meta["voxel_size"]), tuple(float(v) for v in meta["origin"]), extra,
+                      None if mask is None else np.asarray(mask, bool))
 
 
-__all__ = ["PORE_CONVENTION", "LABEL_CONVENTION", "VoxelImage", "voxelize", "save_voxels", "export_voxels",
-           "load_voxels"]
+__all__ = ["PORE_CONVENTION", "LABEL_CONVENTION", "MASK_CONVENTION", "REGIONS", "VoxelImage", "image_region",
+           "voxelize", "sibling", "sidecar", "save_voxels", "export_voxels", "load_voxels"]
