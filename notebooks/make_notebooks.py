@@ -160,15 +160,16 @@ from particula_mj.render import View, render_mesh
 gallery = [0.0, 0.2, 0.4, 0.6, 0.8, 1.0]
 grains = [perlin_grain(amplitude=a, subdivisions=SUBDIVISIONS, seed=1, **NOISE) for a in gallery]
 metrics = [grain_metrics(g) for g in grains]
-# mean curvature x equivalent radius: 1 on a sphere; hull edges and corners are sharper
-hn = [m.vertex_curvature * m.equivalent_diameter / 2 for m in metrics]
+# the full-resolution surface (surface_* metrics): the shape study is about it, not about the
+# capped hull MuJoCo collides. Mean curvature x equivalent radius: 1 on a sphere
+hn = [m.vertex_curvature * m.surface_equivalent_diameter / 2 for m in metrics]
 norm = Normalize(0.0, float(np.percentile(np.concatenate(hn), 95)))
 cmap = colormaps["magma"]
 fig, axes = plt.subplots(1, len(gallery), figsize=(2.3 * len(gallery), 2.9))
 for ax, g, h, a, m in zip(axes, grains, hn, gallery, metrics):
     ax.imshow(render_mesh(g.vertices, g.faces, vertex_colors=cmap(norm(h))[:, :3], width=260, height=260,
                           view=View(azimuth=30, elevation=-20), crease_angle=5.0))
-    ax.set_title(f"amplitude {a:.1f}\\nsphericity {m.sphericity:.3f}", fontsize=9)
+    ax.set_title(f"amplitude {a:.1f}\\nsphericity {m.surface_sphericity:.3f}", fontsize=9)
     ax.axis("off")
 fig.colorbar(plt.cm.ScalarMappable(norm, cmap), ax=axes, shrink=0.7, label="mean curvature x r_eq")
 fig.savefig(FIGURES / "grain_gallery.png", dpi=110, bbox_inches="tight")
@@ -179,7 +180,7 @@ rows = []
 for a in AMPLITUDES:
     for seed in range(GRAINS_PER_AMPLITUDE):
         m = grain_metrics(perlin_grain(amplitude=float(a), subdivisions=SUBDIVISIONS, seed=seed, **NOISE))
-        rows.append((a, m.sphericity, m.mean_curvature_normalized))
+        rows.append((a, m.surface_sphericity, m.mean_curvature_normalized))
 rows = np.array(rows)
 stats = {k: np.array([[rows[rows[:, 0] == a, k].mean(), rows[rows[:, 0] == a, k].std(ddof=1)] for a in AMPLITUDES])
          for k in (1, 2)}
