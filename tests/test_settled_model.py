@@ -69,7 +69,7 @@ def _check_reopens_at_rest(pack):
 
 def test_perlin_pack_reopens_settled(perlin_pack, tmp_path):
     _check_reopens_at_rest(perlin_pack)
-    reopen = perlin_pack.provenance["layers"][-1]["reopen"]
+    reopen = perlin_pack.provenance["reopen"]
     assert reopen["at_rest"] and reopen["max_displacement_d"] <= REOPEN_TOLERANCE
     # the stored file re-opens the same way
     perlin_pack.save(tmp_path / "p.h5")
@@ -91,7 +91,7 @@ def test_pressed_pack_keeps_its_lid_where_it_ended(lid_pack):
     assert lower_face == pytest.approx(lid_pack.lid.height, abs=1e-5 * D)   # MJCF: 6 digits of ~0.1 m
     act = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, "lid")
     assert d.ctrl[act] < 0            # still pressing down
-    reopen = lid_pack.provenance["layers"][-1]["reopen"]
+    reopen = lid_pack.provenance["reopen"]
     _, adr = _grain_qpos_adr(m, lid_pack.n)
     p0 = _positions(d, adr).copy()
     mujoco.mj_step(m, d, nstep=int(round(1.0 / m.opt.timestep)))

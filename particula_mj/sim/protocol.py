@@ -120,15 +120,15 @@ def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
             layers.append({"press": lid_diag})
             wall["press"] = time.perf_counter() - t
         t = time.perf_counter()     # a state that a re-opened model keeps (sim.settled_model)
-        layers.append({"reopen": settle_for_reopening(sim)})
+        reopen = settle_for_reopening(sim)
         if lid_state is not None:   # the lid where it ended
             lid_state = replace(lid_state, height=compaction.lid_height(sim), force=compaction.lid_contacts(sim)[0])
         wall["reopen"] = time.perf_counter() - t
     finally:
         bar.close()
     t = time.perf_counter()
-    prov = provenance(spec, opts, "cpu", layers=layers, steps=sim.timer.steps, simulated_time=float(sim.data.time),
-                      mujoco_warnings=dict(sim.warnings))
+    prov = provenance(spec, opts, "cpu", layers=layers, reopen=reopen, steps=sim.timer.steps,
+                      simulated_time=float(sim.data.time), mujoco_warnings=dict(sim.warnings))
     pack = finish_pack(spec, sim, prov, lid_state)
     wall["contacts"] = time.perf_counter() - t
     wall["mj_step"] = sim.timer.mujoco_s

@@ -28,7 +28,7 @@ every grain awake, it steps up to :data:`REOPEN_TIME` (stopping once every grain
 again) and measures how far each grain moved. Where no grain moved more than
 :data:`REOPEN_TOLERANCE` of its diameter, that starting state is the pack; otherwise the state
 reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds; the worst displacement
-of the last round is reported either way, as ``provenance['layers'][-1]['reopen']``).
+of the last round is reported either way, as ``provenance['reopen']``).
 
 Measured (mujoco 4.0.1, preset 'balanced'): loose pours of 80 Perlin grains and 150 spheres
 pass in one or two rounds (worst grain 0.2-0.35 % of d). A pack pressed by a lid does not:
