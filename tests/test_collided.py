@@ -114,3 +114,19 @@ def test_collided_pieces_are_closed_and_hold_the_volume():
         rel = 0.04 if g.primitive is not None and g.primitive[0] != "box" else 1e-9
         assert vol == pytest.approx(collided_solid(g).volume, rel=rel)
         assert vol <= collided_solid(g).volume * (1 + 1e-9)
+
+
+def test_union_area_drops_the_faces_parts_share():
+    """Two unit cubes side by side: the union is a 2 x 1 x 1 box, area 10 (the parts' sum is 12)."""
+    from particula_mj.grains.grain import ConvexPart, Grain
+    from particula_mj.grains.hull import convex_hull
+    from particula_mj.grains.solid import union_area
+
+    corners = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
+    parts = [ConvexPart(*convex_hull(corners)), ConvexPart(*convex_hull(corners + [1, 0, 0]))]
+    assert union_area(parts) == pytest.approx(10.0, rel=1e-12)
+    g = Grain("mesh", *convex_hull(np.vstack([corners, corners + [1, 0, 0]])), tuple(parts))
+    solid = collided_solid(g)
+    assert solid.area == pytest.approx(10.0, rel=1e-12) and solid.volume == pytest.approx(2.0, rel=1e-12)
+    np.testing.assert_allclose(solid.centroid, [1.0, 0.5, 0.5], atol=1e-12)
+    np.testing.assert_allclose(solid.principal_extents, [2.0, 1.0, 1.0], atol=1e-12)
