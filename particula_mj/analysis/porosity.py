@@ -30,8 +30,8 @@ import numpy as np
 from scipy.spatial import ConvexHull, cKDTree
 
 from .raster import Grid, PackSolids, check_memory, pack_solids, rasterize
-from .regions import (DEFAULT_WALL_BAND, Region, container_region, interior_region, mean_diameter,  # noqa: F401
-                      top_surface)
+from .regions import (AUTO_BAND_SHARE, DEFAULT_WALL_BAND, MIN_WALL_BAND, Region, auto_wall_band,  # noqa: F401
+                      container_region, interior_region, mean_diameter, top_surface)
 
 DEFAULT_VOXELS_PER_DIAMETER = 20.0
 DEFAULT_OFFSETS = 4
@@ -396,9 +396,10 @@ def _wall_distance(region: Region, x, y):
     return np.minimum(dx, dy)
 
 
-def _check_settings(wall_band: float, voxels_per_diameter: float, n_offsets: int) -> None:
+def _check_settings(wall_band: float | None, voxels_per_diameter: float, n_offsets: int) -> None:
     """ValueError naming the first setting out of range (checked before any voxel work)."""
-    if not (isinstance(wall_band, (int, float)) and math.isfinite(wall_band) and wall_band >= 0):
+    if wall_band is not None and not (isinstance(wall_band, (int, float)) and math.isfinite(wall_band)
+                                      and wall_band >= 0):
         raise ValueError(f"wall_band = {wall_band!r}: must be a finite number >= 0 (mean diameters)")
     if not (isinstance(voxels_per_diameter, (int, float)) and math.isfinite(voxels_per_diameter)
             and voxels_per_diameter > 0):
@@ -407,7 +408,7 @@ def _check_settings(wall_band: float, voxels_per_diameter: float, n_offsets: int
         raise ValueError(f"n_offsets = {n_offsets!r}: must be an integer >= 1")
 
 
-def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
+def porosity_report(pack, wall_band: float | None = None,
                     voxels_per_diameter: float = DEFAULT_VOXELS_PER_DIAMETER,
                     n_offsets: int = DEFAULT_OFFSETS, seed: int = 0, bin_width: float = 0.1,
                     rev_sizes: int = 12, max_bytes: float = DEFAULT_MAX_BYTES) -> dict:
@@ -422,7 +423,8 @@ def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
 
     Args:
         pack: the pack.
-        wall_band: interior band, mean diameters (see :func:`interior_region`).
+        wall_band: interior band, mean diameters; None: adapted to the pack
+            (:func:`auto_wall_band`). The band used is reported as 'wall_band'.
         voxels_per_diameter: resolution.
         n_offsets: random grid offsets.
         seed: seed of the offsets.
@@ -440,11 +442,13 @@ def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
     top = top_surface(pack)
     sol = pack_solids(pack)
     bulk = container_region(pack, top)
+    band_rule = "automatic" if wall_band is None else "given"
     try:
         inner = interior_region(pack, wall_band, top)
         inner_err = None
     except ValueError as exc:
         inner, inner_err = None, str(exc)
+    wall_band = auto_wall_band(pack, top) if wall_band is None else wall_band
     h = d / voxels_per_diameter
     dom = Region(bulk.kind, bulk.lower, (bulk.upper[0], bulk.upper[1], top + d), bulk.radius)
     bw = max(bin_width * d, h)
@@ -498,6 +502,7 @@ def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
         "voxels_per_diameter": float(voxels_per_diameter),
         "n_offsets": int(n_offsets),
         "wall_band": float(wall_band),
+        "wall_band_rule": band_rule,
         "bulk": {"voxel": voxel_result(0, bulk), "mesh": mesh_porosity(pack, bulk, sol).to_dict()},
         "interior": (None if inner is None else
                      {"voxel": voxel_result(1, inner), "mesh": mesh_porosity(pack, inner, sol).to_dict()}),
@@ -515,6 +520,7 @@ def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
     return out
 
 
-__all__ = ["DEFAULT_WALL_BAND", "DEFAULT_VOXELS_PER_DIAMETER", "DEFAULT_OFFSETS", "DEFAULT_MAX_BYTES",
+__all__ = ["DEFAULT_WALL_BAND", "MIN_WALL_BAND", "AUTO_BAND_SHARE", "auto_wall_band", "DEFAULT_VOXELS_PER_DIAMETER",
+           "DEFAULT_OFFSETS", "DEFAULT_MAX_BYTES",
            "Region", "PorosityResult", "mean_diameter", "top_surface", "container_region", "interior_region",
            "sphere_volume_in_region", "mesh_porosity", "voxel_porosity", "porosity_report"]
