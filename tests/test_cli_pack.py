@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import particula_mj
+from particula_mj.analysis import analyze
 from particula_mj.cli import main
 from particula_mj.commands import _describe
 from particula_mj.examples import EXAMPLES as EXAMPLE_FILES
@@ -38,12 +39,17 @@ def test_run_default_writes_a_loadable_pack(pack_file):
     assert not Path(str(pack_file) + ".part").exists()
 
 
-def test_summary_of_a_pack_without_interior_says_why(pack_file):
-    # 60 grains leave no interior at the default 4-diameter band: the summary said 'None' or
-    # failed on formatting it, after the file was written
-    text = _describe(Pack.load(pack_file))
+def test_summary_of_a_small_pack_gives_an_interior_or_says_why(pack_file):
+    # 60 grains: the summary once said 'None' or failed on formatting it, after the file was
+    # written. The default band adapts to the pack (1-4 mean diameters) and is named; a band
+    # that leaves no interior is reported in words.
+    pack = Pack.load(pack_file)
+    text = _describe(pack)
     assert "None" not in text and "nan" not in text
-    assert "interior n/a (wall_band = 4.0" in text
+    assert "wall band 1 d" in text
+    porosity = analyze(pack, wall_band=4.0)["porosity"]
+    assert porosity["interior"] is None
+    assert porosity["interior_error"].startswith("no interior region: wall_band = 4.0")
 
 
 def test_examples_are_shipped_listed_and_copied(tmp_path, capsys):
