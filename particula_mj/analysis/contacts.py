@@ -30,6 +30,7 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..container import side_wall_gaps, within_side_walls
 from ..pack import CONTAINER_ID, LID_ID, Contacts
 from .porosity import mean_diameter, top_surface
 from .raster import PackSolids, pack_solids
@@ -56,23 +57,8 @@ def _wall_contacts(pack, solids: PackSolids, tol: float) -> Contacts:
 
     floor_gap = lo[:, 2]
     add(floor_gap <= tol, floor_gap, np.array([0, 0, -1.0]), np.column_stack([c[:, :2], lo[:, 2]]))
-    size = pack.container.size
-    if pack.container.kind == "cylinder":
-        R = size[0] / 2
-        gap = R - solids.rxy_max
-        rho = np.maximum(np.hypot(c[:, 0], c[:, 1]), 1e-300)
-        n = np.column_stack([c[:, 0] / rho, c[:, 1] / rho, np.zeros(len(c))])
-        add(gap <= tol, gap, n, np.column_stack([n[:, :2] * R, c[:, 2]]))
-    else:
-        for k in (0, 1):
-            for sign in (-1, 1):
-                half = size[k] / 2
-                gap = half - sign * (hi[:, k] if sign > 0 else lo[:, k])
-                n = np.zeros(3)
-                n[k] = sign
-                p = c.copy()
-                p[:, k] = sign * half
-                add(gap <= tol, gap, n, p)
+    for gap, n, p in side_wall_gaps(pack.container, c, lo, hi, solids.rxy_max):
+        add(gap <= tol, gap, n, p)
     if pack.lid is not None and np.isfinite(pack.lid.height):
         gap = pack.lid.height - hi[:, 2]
         add(gap <= tol, gap, np.array([0, 0, 1.0]), np.column_stack([c[:, :2], hi[:, 2]]), LID_ID)
@@ -263,12 +249,7 @@ def interior_grains(pack, contacts: Contacts | None = None, exclude_band: float 
     sol = pack_solids(pack)
     band = exclude_band * d
     ok = (sol.lower[:, 2] >= band) & (sol.upper[:, 2] <= top - band)
-    size = pack.container.size
-    if pack.container.kind == "cylinder":
-        ok &= sol.rxy_max <= size[0] / 2 - band
-    else:
-        ok &= (sol.lower[:, 0] >= -size[0] / 2 + band) & (sol.upper[:, 0] <= size[0] / 2 - band)
-        ok &= (sol.lower[:, 1] >= -size[1] / 2 + band) & (sol.upper[:, 1] <= size[1] / 2 - band)
+    ok &= within_side_walls(pack.container, sol.lower, sol.upper, sol.rxy_max, band)
     out = np.zeros(pack.n, bool)
     out[sol.index[ok]] = True
     if len(contacts):

@@ -42,42 +42,6 @@ _GAUSS = np.polynomial.legendre.leggauss(16)
 
 # -- exact(ish) solid volume in a region ------------------------------------------------------
 
-def _S(x, rho):
-    """Antiderivative of sqrt(rho^2 - x^2) on [-rho, rho]."""
-    x = np.clip(x, -rho, rho)
-    return 0.5 * (x * np.sqrt(np.clip(rho * rho - x * x, 0, None)) + rho * rho * np.arcsin(x / np.where(rho > 0, rho, 1)))
-
-
-def _quadrant(a, b, rho):
-    """Area of {x >= a, y >= b} inside the disc of radius rho about the origin."""
-    w = np.sqrt(np.clip(rho * rho - b * b, 0, None))
-    l2 = np.clip(a, -w, w)
-    mid = _S(w, rho) - _S(l2, rho) - b * (w - l2)
-    l1 = np.clip(a, -rho, -w)
-    l3 = np.clip(a, w, rho)
-    outer = 2 * (_S(-w, rho) - _S(l1, rho)) + 2 * (_S(rho, rho) - _S(l3, rho))
-    return np.where(b >= rho, 0.0, np.where(b >= 0, mid, mid + outer))
-
-
-def _disc_rect_area(cx, cy, rho, x0, x1, y0, y1):
-    """Area of the disc (cx, cy, rho) inside the rectangle [x0, x1] x [y0, y1]."""
-    q = lambda a, b: _quadrant(a - cx, b - cy, rho)  # noqa: E731
-    return np.clip(q(x0, y0) - q(x1, y0) - q(x0, y1) + q(x1, y1), 0, None)
-
-
-def _disc_disc_area(dist, rho, R):
-    """Area of the intersection of discs of radii rho and R with centres ``dist`` apart."""
-    dist = np.asarray(dist, float)
-    small = np.minimum(rho, R)
-    full = np.pi * small * small
-    ds = np.maximum(dist, 1e-300)
-    c1 = np.clip((ds * ds + rho * rho - R * R) / np.maximum(2 * ds * rho, 1e-300), -1, 1)
-    c2 = np.clip((ds * ds + R * R - rho * rho) / (2 * ds * R), -1, 1)
-    k = (-dist + rho + R) * (dist + rho - R) * (dist - rho + R) * (dist + rho + R)
-    lens = rho * rho * np.arccos(c1) + R * R * np.arccos(c2) - 0.5 * np.sqrt(np.clip(k, 0, None))
-    return np.where(dist >= rho + R, 0.0, np.where(dist <= np.abs(R - rho), full, lens))
-
-
 def sphere_volume_in_region(centres, radii, region: Region) -> np.ndarray:
     """Volume of each sphere inside ``region``, m^3.
 
@@ -102,16 +66,7 @@ def sphere_volume_in_region(centres, radii, region: Region) -> np.ndarray:
     z0, z1 = region.lower[2], region.upper[2]
     a = np.maximum(c[:, 2] - r, z0)
     b = np.minimum(c[:, 2] + r, z1)
-    if region.kind == "box":
-        x0, y0 = region.lower[:2]
-        x1, y1 = region.upper[:2]
-        dx = np.abs(np.column_stack([c[:, 0] - x0, c[:, 0] - x1]))
-        dy = np.abs(np.column_stack([c[:, 1] - y0, c[:, 1] - y1]))
-        dist = np.column_stack([dx, dy, np.hypot(dx[:, [0, 0, 1, 1]], dy[:, [0, 1, 0, 1]])])
-    else:
-        ax, ay = region.axis
-        D = np.hypot(c[:, 0] - ax, c[:, 1] - ay)
-        dist = np.column_stack([np.abs(region.radius - D), region.radius + D])
+    dist = region.disc_breaks(c)
     dz = np.sqrt(np.clip(r[:, None] ** 2 - dist**2, 0, None))
     bp = np.column_stack([a, b, c[:, 2:3] - dz, c[:, 2:3] + dz])
     bp = np.sort(np.clip(bp, a[:, None], b[:, None]), axis=1)
@@ -122,10 +77,7 @@ def sphere_volume_in_region(centres, radii, region: Region) -> np.ndarray:
     zq = lo[..., None] + (hi - lo)[..., None] * (t * t * (3 - 2 * t))  # (n, m, g)
     rho = np.sqrt(np.clip(r[:, None, None] ** 2 - (zq - c[:, 2, None, None]) ** 2, 0, None))
     cx, cy = c[:, 0, None, None], c[:, 1, None, None]
-    if region.kind == "box":
-        area = _disc_rect_area(cx, cy, rho, x0, x1, y0, y1)
-    else:
-        area = _disc_disc_area(np.hypot(cx - ax, cy - ay), rho, region.radius)
+    area = region.disc_area(cx, cy, rho)
     return ((hi - lo) * (area * wts).sum(axis=-1)).sum(axis=1)
 
 
@@ -188,17 +140,6 @@ def _sphere_overlaps(solids: PackSolids):
     return vol, c[i] + t[:, None] * v
 
 
-def _inside(region: Region, pts: np.ndarray) -> np.ndarray:
-    pts = np.atleast_2d(pts)
-    ok = (pts[:, 2] >= region.lower[2]) & (pts[:, 2] < region.upper[2])
-    if region.kind == "box":
-        for k in (0, 1):
-            ok &= (pts[:, k] >= region.lower[k]) & (pts[:, k] < region.upper[k])
-        return ok
-    ax, ay = region.axis
-    return ok & ((pts[:, 0] - ax) ** 2 + (pts[:, 1] - ay) ** 2 < region.radius**2)
-
-
 @dataclass(frozen=True)
 class PorosityResult:
     """Porosity of one region by one method.
@@ -244,17 +185,7 @@ def mesh_porosity(pack, region: Region, solids: PackSolids | None = None) -> Por
         solids: precomputed :func:`~.raster.pack_solids` (optional).
     """
     sol = pack_solids(pack) if solids is None else solids
-    lo, hi = np.asarray(region.lower), np.asarray(region.upper)
-    outside = (sol.upper <= lo).any(axis=1) | (sol.lower >= hi).any(axis=1)
-    inside = (sol.lower >= lo).all(axis=1) & (sol.upper <= hi).all(axis=1)
-    if region.kind == "cylinder":
-        ax, ay = region.axis
-        rho = np.hypot(sol.position[:, 0] - ax, sol.position[:, 1] - ay)
-        rb = 0.5 * np.linalg.norm(sol.upper - sol.lower, axis=1)
-        outside |= rho - rb >= region.radius
-        axis_at_origin = abs(ax) < 1e-12 and abs(ay) < 1e-12
-        inside &= (sol.rxy_max <= region.radius) if axis_at_origin else (rho + rb <= region.radius)
-    inside &= ~outside
+    inside, outside = region.bounds_test(sol.lower, sol.upper, sol.position, sol.rxy_max)
     total = float(sol.volume[inside].sum())
     cross = np.flatnonzero(~inside & ~outside)
     sph = cross[sol.is_sphere[cross]]
@@ -269,7 +200,7 @@ def mesh_porosity(pack, region: Region, solids: PackSolids | None = None) -> Por
             clipped *= sol.volume[g] / hull
         total += clipped
     lens, where = _sphere_overlaps(sol)
-    overlap = float(lens[_inside(region, where)].sum()) if len(lens) else 0.0
+    overlap = float(lens[region.contains(where)].sum()) if len(lens) else 0.0
     total -= overlap
     vol = region.volume
     return PorosityResult(1 - total / vol, 1e-6, total, vol, "mesh", region.to_dict(), overlap_volume=overlap)
@@ -299,10 +230,8 @@ class _Counter:
         (i0, i1), (j0, j1), (k0, k1) = (self._range(k, region.lower[k], region.upper[k]) for k in range(3))
         sub = self.solid[i0:i1, j0:j1, k0:k1]
         x, y = self.c[0][i0:i1], self.c[1][j0:j1]
-        if region.kind == "cylinder":
-            ax, ay = region.axis
-            mask = (x[:, None] - ax) ** 2 + (y[None, :] - ay) ** 2 < region.radius**2
-        else:
+        mask = region.columns_inside(x, y)
+        if mask is None:
             mask = np.ones((len(x), len(y)), bool)
         return sub, mask, x, y, self.c[2][k0:k1]
 
@@ -386,16 +315,6 @@ def _binned(values, solid, total, edges):
     return s, t
 
 
-def _wall_distance(region: Region, x, y):
-    if region.kind == "cylinder":
-        ax, ay = region.axis
-        return region.radius - np.hypot(x[:, None] - ax, y[None, :] - ay)
-    lo, hi = region.lower, region.upper
-    dx = np.minimum(x - lo[0], hi[0] - x)[:, None]
-    dy = np.minimum(y - lo[1], hi[1] - y)[None, :]
-    return np.minimum(dx, dy)
-
-
 def _check_settings(wall_band: float | None, voxels_per_diameter: float, n_offsets: int) -> None:
     """ValueError naming the first setting out of range (checked before any voxel work)."""
     if wall_band is not None and not (isinstance(wall_band, (int, float)) and math.isfinite(wall_band)
@@ -459,7 +378,7 @@ def porosity_report(pack, wall_band: float | None = None,
     half_w = min(bulk.upper[0] - bulk.lower[0], bulk.upper[1] - bulk.lower[1]) / 2
     w_edges = np.arange(0.0, half_w + bw, bw)
     centre = np.array([*bulk.axis, top / 2])
-    side_max = min(top, 2 * half_w / (math.sqrt(2) if bulk.kind == "cylinder" else 1.0))
+    side_max = min(top, bulk.inscribed_square_side())
     sizes = np.geomspace(min(d, side_max), side_max, rev_sizes) if side_max > 0 else np.zeros(0)
     cubes = [Region.box(centre - s / 2, centre + s / 2) for s in sizes]
     regs = [bulk] + ([inner] if inner is not None else [])
@@ -474,7 +393,7 @@ def porosity_report(pack, wall_band: float | None = None,
         z, s, t = ctr.layers(dom)
         vert += np.array(_binned(z, s.astype(float), t.astype(float), z_edges))
         col, mask, nz, x, y = ctr.columns(wall_z)
-        dist = _wall_distance(bulk, x, y)
+        dist = bulk.wall_distance(x, y)
         wall += np.array(_binned(dist[mask], col[mask].astype(float), np.full(int(mask.sum()), float(nz)), w_edges))
         for c, cube in enumerate(cubes):
             s_, t_ = ctr.count(cube)
@@ -513,7 +432,7 @@ def porosity_report(pack, wall_band: float | None = None,
     }
     if inner_err:
         out["interior_error"] = inner_err
-    if bulk.kind == "cylinder":
+    if bulk.radius is not None:  # a cylinder: the wall profile is also a radial one
         w = out["wall"]
         out["radial"] = {"r": [bulk.radius - x for x in w["distance"]],
                          "r_d": [(bulk.radius - x) / d for x in w["distance"]], "porosity": w["porosity"]}

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..container import half_extent, inset_area, is_round
+from ..container import half_extent, inset_area, round_radius
 
 DEFAULT_WALL_BAND = 4.0
 """Wall band excluded from the interior of a large pack, in mean diameters (the wall effect
@@ -57,9 +57,52 @@ def mean_diameter(pack) -> float:
     return float(d.mean())
 
 
+# -- the area of a disc inside a region's cross-section (exact) -------------------------------
+
+def _S(x, rho):
+    """Antiderivative of sqrt(rho^2 - x^2) on [-rho, rho]."""
+    x = np.clip(x, -rho, rho)
+    return 0.5 * (x * np.sqrt(np.clip(rho * rho - x * x, 0, None)) + rho * rho * np.arcsin(x / np.where(rho > 0, rho, 1)))
+
+
+def _quadrant(a, b, rho):
+    """Area of {x >= a, y >= b} inside the disc of radius rho about the origin."""
+    w = np.sqrt(np.clip(rho * rho - b * b, 0, None))
+    l2 = np.clip(a, -w, w)
+    mid = _S(w, rho) - _S(l2, rho) - b * (w - l2)
+    l1 = np.clip(a, -rho, -w)
+    l3 = np.clip(a, w, rho)
+    outer = 2 * (_S(-w, rho) - _S(l1, rho)) + 2 * (_S(rho, rho) - _S(l3, rho))
+    return np.where(b >= rho, 0.0, np.where(b >= 0, mid, mid + outer))
+
+
+def _disc_rect_area(cx, cy, rho, x0, x1, y0, y1):
+    """Area of the disc (cx, cy, rho) inside the rectangle [x0, x1] x [y0, y1]."""
+    q = lambda a, b: _quadrant(a - cx, b - cy, rho)  # noqa: E731
+    return np.clip(q(x0, y0) - q(x1, y0) - q(x0, y1) + q(x1, y1), 0, None)
+
+
+def _disc_disc_area(dist, rho, R):
+    """Area of the intersection of discs of radii rho and R with centres ``dist`` apart."""
+    dist = np.asarray(dist, float)
+    small = np.minimum(rho, R)
+    full = np.pi * small * small
+    ds = np.maximum(dist, 1e-300)
+    c1 = np.clip((ds * ds + rho * rho - R * R) / np.maximum(2 * ds * rho, 1e-300), -1, 1)
+    c2 = np.clip((ds * ds + R * R - rho * rho) / (2 * ds * R), -1, 1)
+    k = (-dist + rho + R) * (dist + rho - R) * (dist - rho + R) * (dist + rho + R)
+    lens = rho * rho * np.arccos(c1) + R * R * np.arccos(c2) - 0.5 * np.sqrt(np.clip(k, 0, None))
+    return np.where(dist >= rho + R, 0.0, np.where(dist <= np.abs(R - rho), full, lens))
+
+
 @dataclass(frozen=True)
 class Region:
     """A measurement region: an axis-aligned box or an upright cylinder.
+
+    Every operation that depends on the region's shape is a method here (inside tests,
+    distance to the side wall, areas, the largest inscribed square); the rest of the
+    analysis asks the region. The container's own geometry (centred, as built) is
+    :mod:`particula_mj.container`; :func:`container_region` turns it into a Region.
 
     Attributes:
         kind: 'box' or 'cylinder'.
@@ -102,6 +145,93 @@ class Region:
             return math.pi * self.radius**2 * h
         return (self.upper[0] - self.lower[0]) * (self.upper[1] - self.lower[1]) * h
 
+    def contains(self, pts: np.ndarray) -> np.ndarray:
+        """(k,) True where a point of ``pts`` (k, 3) lies inside (lower faces included, upper
+        faces and the curved wall excluded)."""
+        pts = np.atleast_2d(pts)
+        ok = (pts[:, 2] >= self.lower[2]) & (pts[:, 2] < self.upper[2])
+        if self.kind == "box":
+            for k in (0, 1):
+                ok &= (pts[:, k] >= self.lower[k]) & (pts[:, k] < self.upper[k])
+            return ok
+        ax, ay = self.axis
+        return ok & ((pts[:, 0] - ax) ** 2 + (pts[:, 1] - ay) ** 2 < self.radius**2)
+
+    def columns_inside(self, x: np.ndarray, y: np.ndarray, closed: bool = False) -> np.ndarray | None:
+        """(len x, len y) True where the vertical line through (x_i, y_j) lies inside a
+        cylinder's circle (strictly; with ``closed`` also on it), m; None for a box, whose
+        bounding box is the region itself."""
+        if self.kind == "box":
+            return None
+        ax, ay = self.axis
+        d2 = (x[:, None] - ax) ** 2 + (y[None, :] - ay) ** 2
+        return d2 <= self.radius**2 if closed else d2 < self.radius**2
+
+    def wall_distance(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """(len x, len y) horizontal distance from (x_i, y_j) to the nearest side wall, m
+        (negative outside a cylinder)."""
+        if self.kind == "cylinder":
+            ax, ay = self.axis
+            return self.radius - np.hypot(x[:, None] - ax, y[None, :] - ay)
+        lo, hi = self.lower, self.upper
+        dx = np.minimum(x - lo[0], hi[0] - x)[:, None]
+        dy = np.minimum(y - lo[1], hi[1] - y)[None, :]
+        return np.minimum(dx, dy)
+
+    def inscribed_square_side(self) -> float:
+        """Side of the largest square about the axis inside the cross-section, m."""
+        half = min(self.upper[0] - self.lower[0], self.upper[1] - self.lower[1]) / 2
+        return 2 * half / math.sqrt(2) if self.kind == "cylinder" else 2 * half
+
+    def bounds_test(self, lower: np.ndarray, upper: np.ndarray, centre: np.ndarray,
+                    rxy_max: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Which solids lie wholly inside and which wholly outside, from their bounds.
+
+        Args:
+            lower, upper: (k, 3) axis-aligned bounds of each solid, m.
+            centre: (k, 3) their centres, m.
+            rxy_max: (k,) their largest horizontal distance from the z axis, m.
+
+        Returns:
+            (inside, outside): (k,) bool each; solids in neither cross the boundary.
+        """
+        lo, hi = np.asarray(self.lower), np.asarray(self.upper)
+        outside = (upper <= lo).any(axis=1) | (lower >= hi).any(axis=1)
+        inside = (lower >= lo).all(axis=1) & (upper <= hi).all(axis=1)
+        if self.kind == "cylinder":
+            ax, ay = self.axis
+            rho = np.hypot(centre[:, 0] - ax, centre[:, 1] - ay)
+            rb = 0.5 * np.linalg.norm(upper - lower, axis=1)
+            outside |= rho - rb >= self.radius
+            axis_at_origin = abs(ax) < 1e-12 and abs(ay) < 1e-12
+            inside &= (rxy_max <= self.radius) if axis_at_origin else (rho + rb <= self.radius)
+        inside &= ~outside
+        return inside, outside
+
+    def disc_breaks(self, centres: np.ndarray) -> np.ndarray:
+        """(k, m) horizontal distances from each centre (k, >= 2) at which the area of a disc
+        about it inside the cross-section stops being smooth in the disc's radius, m."""
+        c = centres
+        if self.kind == "box":
+            x0, y0 = self.lower[:2]
+            x1, y1 = self.upper[:2]
+            dx = np.abs(np.column_stack([c[:, 0] - x0, c[:, 0] - x1]))
+            dy = np.abs(np.column_stack([c[:, 1] - y0, c[:, 1] - y1]))
+            return np.column_stack([dx, dy, np.hypot(dx[:, [0, 0, 1, 1]], dy[:, [0, 1, 0, 1]])])
+        ax, ay = self.axis
+        D = np.hypot(c[:, 0] - ax, c[:, 1] - ay)
+        return np.column_stack([np.abs(self.radius - D), self.radius + D])
+
+    def disc_area(self, cx: np.ndarray, cy: np.ndarray, rho: np.ndarray) -> np.ndarray:
+        """Area of the discs centred (cx, cy) of radius rho (broadcast) inside the
+        cross-section, m^2."""
+        if self.kind == "box":
+            x0, y0 = self.lower[:2]
+            x1, y1 = self.upper[:2]
+            return _disc_rect_area(cx, cy, rho, x0, x1, y0, y1)
+        ax, ay = self.axis
+        return _disc_disc_area(np.hypot(cx - ax, cy - ay), rho, self.radius)
+
     def planes(self) -> np.ndarray:
         """(f, 4) half-spaces ``n . x <= d`` bounding the region (cylinder: area-preserving
         256-gon)."""
@@ -125,7 +255,7 @@ def _container_region(pack, z0: float, z1: float, inset: float = 0.0) -> Region:
     c = pack.container
     hx, hy = half_extent(c)
     return Region(c.kind, (float(-hx + inset), float(-hy + inset), float(z0)),
-                  (float(hx - inset), float(hy - inset), float(z1)), float(hx - inset) if is_round(c) else None)
+                  (float(hx - inset), float(hy - inset), float(z1)), round_radius(c, inset))
 
 
 def container_region(pack, top: float | None = None) -> Region:
@@ -196,7 +326,12 @@ def interior_region(pack, wall_band: float | None = None, top: float | None = No
 
 
 def top_surface(pack, threshold: float = 0.5, smoothing: float = 1.0) -> float:
-    """Height of the pack's top surface, m (see the module docstring).
+    """Height of the pack's top surface, m (see the module docstring): the analysis one.
+
+    While a pack is shaken, the plateau test uses a cheaper estimator,
+    :func:`particula_mj.sim.monitor.in_run_pile_top` (median of per-cell highest grain tops);
+    the two are kept apart because that one decides when shaking stops (changing it would
+    change packs) and this one follows the solid fraction, unmoved by stray grains.
 
     Args:
         pack: the pack.

@@ -12,6 +12,7 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
+from ..container import KINDS, enclosing_size, footprint_area, pull_inside_side_walls, uniform_in_volume
 from ..grains.grain import ConvexPart, Grain
 from ..pack import Contacts, ContainerGeometry, Pack
 
@@ -67,13 +68,7 @@ def sphere_pack(positions, diameters, container_kind: str = "box", container_siz
     if (d <= 0).any():
         raise ValueError("diameters: must all be > 0")
     if container_size is None:
-        r = d / 2
-        if container_kind == "cylinder":
-            w = 2 * (np.hypot(pos[:, 0], pos[:, 1]) + r).max()
-            container_size = (w, w, float((pos[:, 2] + r).max()))
-        else:
-            container_size = (2 * float((np.abs(pos[:, 0]) + r).max()), 2 * float((np.abs(pos[:, 1]) + r).max()),
-                              float((pos[:, 2] + r).max()))
+        container_size = enclosing_size(container_kind, pos, d / 2)
     size = tuple(float(s) for s in container_size)
     spec = PackSpec(name=f"{container_kind} sphere pack", grain_count=n,
                     container=Container(kind=container_kind, size=size, auto_size=False))
@@ -155,7 +150,7 @@ def random_sphere_pack(n: int, diameter: float = 1.0, container_kind: str = "box
     Returns:
         The pack.
     """
-    if container_kind not in ("box", "cylinder"):
+    if container_kind not in KINDS:
         raise ValueError(f"container_kind = {container_kind!r}: must be 'box' or 'cylinder'")
     if not 0 < solid_fraction <= 0.6:
         raise ValueError(f"solid_fraction = {solid_fraction!r}: must be in (0, 0.6]")
@@ -165,27 +160,16 @@ def random_sphere_pack(n: int, diameter: float = 1.0, container_kind: str = "box
     spread = math.sqrt(3) * polydispersity
     d = diameter * (1 + spread * (2 * rng.random(n) - 1))
     vol = (math.pi / 6 * d**3).sum() / solid_fraction
-    area_f = 1.0 if container_kind == "box" else math.pi / 4
+    area_f = footprint_area(ContainerGeometry(container_kind, (1.0, 1.0, 1.0), 0.0, 0.0))  # per width^2
     if width is None:
         width = (vol / area_f) ** (1 / 3)
     height = vol / (area_f * width**2)
-    R = width / 2
-    if container_kind == "box":
-        pos = np.column_stack([rng.uniform(-R, R, n), rng.uniform(-R, R, n), rng.uniform(0, height, n)])
-    else:
-        rad = R * np.sqrt(rng.random(n))
-        t = rng.uniform(0, 2 * np.pi, n)
-        pos = np.column_stack([rad * np.cos(t), rad * np.sin(t), rng.uniform(0, height, n)])
+    box = ContainerGeometry(container_kind, (width, width, height), 0.0, 0.0)
+    pos = uniform_in_volume(box, rng, n)
 
     def clamp(p, r):
         p[:, 2] = np.clip(p[:, 2], r, height - r)
-        if container_kind == "box":
-            p[:, 0] = np.clip(p[:, 0], -R + r, R - r)
-            p[:, 1] = np.clip(p[:, 1], -R + r, R - r)
-        else:
-            rho = np.hypot(p[:, 0], p[:, 1])
-            f = np.where(rho > R - r, (R - r) / np.maximum(rho, 1e-300), 1.0)
-            p[:, :2] *= f[:, None]
+        pull_inside_side_walls(box, p, r)
 
     tol = tolerance * diameter
     s = 0.6

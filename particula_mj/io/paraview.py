@@ -59,16 +59,11 @@ def container_surface(pack, segments: int = 64) -> tuple[np.ndarray, np.ndarray,
     Returns:
         (vertices (v, 3) m, faces (f, 3) int, part (f,) int: CONTAINER_FLOOR / _WALL / _LID).
     """
-    from ..container import half_extent, is_round
+    from ..container import footprint_outline
 
     c = pack.container
     height = float(c.size[2])
-    hx, hy = half_extent(c)
-    if is_round(c):
-        t = np.linspace(0.0, 2.0 * np.pi, segments, endpoint=False)
-        ring = np.column_stack([hx * np.cos(t), hy * np.sin(t)])
-    else:
-        ring = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
+    ring = footprint_outline(c, segments)
     n = len(ring)
     verts, faces, part = [], [], []
 

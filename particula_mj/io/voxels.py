@@ -189,10 +189,8 @@ def voxelize(pack, voxels_per_diameter: float | None = None, voxel_size: float |
         rasterize(solids, grid, solid=pore)
         np.logical_not(pore, out=pore)
     mask = None
-    if reg is not None and reg.kind == "cylinder":
-        ax, ay = reg.axis
-        x, y = grid.centres(0) - ax, grid.centres(1) - ay
-        inside = x[:, None] ** 2 + y[None, :] ** 2 <= reg.radius ** 2
+    inside = None if reg is None else reg.columns_inside(grid.centres(0), grid.centres(1), closed=True)
+    if inside is not None:  # a cylinder: voxels outside its circle are masked
         mask = np.broadcast_to(inside[:, :, None], grid.shape).copy()
         pore[~inside] = False
         if lab is not None:

@@ -13,6 +13,7 @@ import sys
 
 import numpy as np
 
+from ..container import slab_geom
 from .scene import BACKGROUND, FLOOR_COLOR, _Camera, _scene_points
 
 _GL_PROBE: dict[str, str | None] = {}
@@ -83,12 +84,9 @@ def _mujoco_model(pack, colors: np.ndarray, grains: np.ndarray, floor: bool, siz
     if floor:
         c = pack.container
         t = 0.02 * max(c.size[:2]) * 1.08
-        if c.kind == "cylinder":
-            s.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[c.size[0] * 1.08 / 2, t / 2, 0],
-                                 pos=[0, 0, -t / 2], rgba=[*FLOOR_COLOR, 1], contype=0, conaffinity=0)
-        else:
-            s.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, pos=[0, 0, -t / 2], rgba=[*FLOOR_COLOR, 1],
-                                 size=[c.size[0] * 1.08 / 2, c.size[1] * 1.08 / 2, t / 2], contype=0, conaffinity=0)
+        kind, size = slab_geom(c, t, grow=1.08)
+        s.worldbody.add_geom(type=getattr(mujoco.mjtGeom, f"mjGEOM_{kind.upper()}"), size=size, pos=[0, 0, -t / 2], rgba=[*FLOOR_COLOR, 1],
+                             contype=0, conaffinity=0)
     for i in grains:
         shape = pack.shapes[pack.shape_id[i]]
         mesh = s.add_mesh(name=f"g{i}", uservert=(np.asarray(shape.vertices) * pack.scale[i]).ravel().tolist(),

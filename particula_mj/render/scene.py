@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..container import slab_mesh
+
 COLOR_BY = ("size", "group", "layer")
 BACKENDS = ("auto", "mujoco", "software")
 
@@ -180,26 +182,10 @@ def _corner_normals(v: np.ndarray, f: np.ndarray, crease_deg: float = 35.0) -> n
 
 
 def _floor(pack) -> tuple[np.ndarray, np.ndarray]:
-    """A thin floor slab under the container footprint (top face at z = 0)."""
+    """A thin floor slab under the container footprint (top face at z = 0), 8 % wider."""
     c = pack.container
     w = max(c.size[0], c.size[1]) * 1.08
-    t = 0.02 * w
-    if c.kind == "cylinder":
-        k = 96
-        a = np.linspace(0, 2 * np.pi, k, endpoint=False)
-        ring = np.column_stack([np.cos(a), np.sin(a)]) * (w / 2)
-        v = np.vstack([np.column_stack([ring, np.zeros(k)]), np.column_stack([ring, np.full(k, -t)]),
-                       [[0, 0, 0], [0, 0, -t]]])
-        i, j = np.arange(k), (np.arange(k) + 1) % k
-        top = np.column_stack([np.full(k, 2 * k), i, j])
-        bottom = np.column_stack([np.full(k, 2 * k + 1), k + j, k + i])
-        side = np.vstack([np.column_stack([i, k + i, k + j]), np.column_stack([i, k + j, j])])
-        return v, np.vstack([top, bottom, side])
-    hx, hy = c.size[0] * 1.08 / 2, c.size[1] * 1.08 / 2
-    v = np.array([[x, y, z] for z in (0.0, -t) for y in (-hy, hy) for x in (-hx, hx)])
-    f = np.array([[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1],
-                  [2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3]])
-    return v, f
+    return slab_mesh(c, 0.02 * w, grow=1.08)
 
 
 def _pack_mesh(pack, colors: np.ndarray, grains: np.ndarray, floor: bool) -> _Mesh:

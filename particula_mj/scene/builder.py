@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from ..container import lid_area, lid_geom
+from ..container import lid_area, slab_geom, wall_boxes
 from ..pack import ContainerGeometry
 from ..plan.population import Population
 from ..plan.presets import SolverOptions, damping_ratio
@@ -107,19 +107,7 @@ def _wall_geoms(c: ContainerGeometry, height: float):
     t = c.wall_thickness
     x, y = c.size[0] / 2, c.size[1] / 2
     out = [(GEOM.mjGEOM_BOX, (x + t, y + t, t / 2), (0, 0, -t / 2), (1, 0, 0, 0))]
-    hz = height / 2
-    if c.kind == "box":
-        out += [(GEOM.mjGEOM_BOX, (t / 2, y + t, hz), (sx * (x + t / 2), 0, hz), (1, 0, 0, 0)) for sx in (-1, 1)]
-        out += [(GEOM.mjGEOM_BOX, (x + t, t / 2, hz), (0, sy * (y + t / 2), hz), (1, 0, 0, 0)) for sy in (-1, 1)]
-    else:
-        r = x
-        half_w = (r + t) * math.tan(math.pi / CYLINDER_SEGMENTS) * 1.02
-        for k in range(CYLINDER_SEGMENTS):
-            a = 2 * math.pi * k / CYLINDER_SEGMENTS
-            out.append((GEOM.mjGEOM_BOX, (t / 2, half_w, hz),
-                        ((r + t / 2) * math.cos(a), (r + t / 2) * math.sin(a), hz),
-                        (math.cos(a / 2), 0, 0, math.sin(a / 2))))
-    return out
+    return out + [(GEOM.mjGEOM_BOX, size, pos, quat) for size, pos, quat in wall_boxes(c, height, CYLINDER_SEGMENTS)]
 
 
 def _add_container(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, opts: SolverOptions,
@@ -195,7 +183,7 @@ def _add_lid(s: mujoco.MjSpec, c: ContainerGeometry, layout: SceneLayout, opts: 
     # floats with zero actuator force
     body.gravcomp = 1.0
     body.add_joint(name="lid", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1], damping=0.0)
-    kind, size = lid_geom(c, gap, th)
+    kind, size = slab_geom(c, th, gap=gap)
     g = body.add_geom(name="lid", type=_PRIMITIVE[kind], size=size, friction=[c.friction, 0.005, 0.0001],
                       condim=1 if c.friction == 0 else 3, solref=[opts.solref_timeconst, 1.0],
                       solimp=list(opts.solimp) + [0.5, 2.0], rgba=[0.8, 0.3, 0.2, 0.4])

@@ -32,6 +32,7 @@ from pathlib import Path
 from typing import Any
 
 from ... import spec as specmod
+from ...container import footprint_widths
 from ...grains.distributions import split_counts, table_support
 from ...spec import (Container, GrainGroup, GrainShape, Layer, Lid, PackSpec, Shaking, SizeDistribution,
                    SolverSettings, SpecError)
@@ -317,14 +318,11 @@ def read_parameters(path: str | Path, *, length_scale: float = LENGTH_SCALE, see
     sx, sy, sz = p.vector3("Container Scale")
     if min(sx, sy, sz) <= 0:
         raise p.error("Container Scale", [sx, sy, sz], "all three sizes must be > 0")
-    if kind == "cylinder":
-        d = sx if sx == sz else math.sqrt(sx * sz)
-        if sx != sz:
-            notes.append(f"{p.where('Container Scale')}: elliptic cylinder [{sx:g} {sy:g} {sz:g}] becomes a "
-                         f"circle of equal area, diameter {d:g}")
-        size = (_clean(d * length_scale), _clean(d * length_scale), _clean(sy * length_scale))
-    else:
-        size = (_clean(sx * length_scale), _clean(sz * length_scale), _clean(sy * length_scale))
+    wx, wy = footprint_widths(kind, sx, sz)  # Particula's y is up
+    if (wx, wy) != (sx, sz):
+        notes.append(f"{p.where('Container Scale')}: elliptic cylinder [{sx:g} {sy:g} {sz:g}] becomes a "
+                     f"circle of equal area, diameter {wx:g}")
+    size = (_clean(wx * length_scale), _clean(wy * length_scale), _clean(sy * length_scale))
     wall_friction = p.number("Container Dynamic Friction", 0.6, minimum=0)
     wall_static = p.number("Container Static Friction", 0.6, minimum=0)
     if wall_static != wall_friction:
