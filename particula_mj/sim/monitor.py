@@ -87,8 +87,15 @@ def collision_volumes(shapes, shape_id: np.ndarray, scale: np.ndarray) -> np.nda
     return unit[np.asarray(shape_id)] * np.asarray(scale, float) ** 3
 
 
-def top_surface(c: ContainerGeometry, pos: np.ndarray, radius: np.ndarray, d_mean: float) -> float:
-    """Height of the pile's top surface (median of per-cell highest grain tops), m.
+def in_run_pile_top(c: ContainerGeometry, pos: np.ndarray, radius: np.ndarray, d_mean: float) -> float:
+    """Height of the pile's top surface while it is shaken (median of per-cell highest grain
+    tops), m.
+
+    This is the cheap estimator the shaking's plateau test runs every check (O(n), centroids
+    and equivalent radii only); it decides when shaking stops, so changing it changes packs.
+    The analysis of a finished pack uses :func:`particula_mj.analysis.regions.top_surface`
+    (a smoothed solid-fraction profile over the height): a different estimator, kept apart
+    so that the analysis can be refined without changing how packs are built.
 
     Args:
         c: the container.
@@ -119,7 +126,7 @@ def interior_solid_fraction(c: ContainerGeometry, pos: np.ndarray, volume: np.nd
         volume: (k,) grain volumes, m^3.
         wall_band: band next to side walls and floor, mean (volume-equivalent) diameters.
         top_band: band below the top surface, mean diameters.
-        top: top surface height, m (default: :func:`top_surface`).
+        top: top surface height, m (default: :func:`in_run_pile_top`).
 
     Returns:
         The measurement; solid_fraction is NaN for an empty pack.
@@ -130,7 +137,7 @@ def interior_solid_fraction(c: ContainerGeometry, pos: np.ndarray, volume: np.nd
         return Interior(math.nan, 0.0, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.0, 0)
     r = np.cbrt(3.0 * volume / (4.0 * math.pi))
     d = float(2 * r.mean())
-    top = top_surface(c, pos, r, d) if top is None else float(top)
+    top = in_run_pile_top(c, pos, r, d) if top is None else float(top)
     width = min(c.size[0], c.size[1])
     w = min(wall_band * d, width / 4)
     z0 = min(wall_band * d, top / 4)
@@ -154,9 +161,9 @@ def pack_interior(pack, wall_band: float = WALL_BAND, top_band: float = TOP_BAND
     top = None
     if pack.lid is not None and np.isfinite(pack.lid.height):
         r = np.cbrt(3.0 * vol / (4.0 * math.pi))
-        top = min(top_surface(pack.container, pos, r, float(2 * r.mean())), float(pack.lid.height))
+        top = min(in_run_pile_top(pack.container, pos, r, float(2 * r.mean())), float(pack.lid.height))
     return interior_solid_fraction(pack.container, pos, vol, wall_band, top_band, top)
 
 
-__all__ = ["Interior", "WALL_BAND", "TOP_BAND", "top_surface", "interior_solid_fraction",
+__all__ = ["Interior", "WALL_BAND", "TOP_BAND", "in_run_pile_top", "interior_solid_fraction",
            "pack_interior", "collision_volumes", "shape_collision_volume"]
