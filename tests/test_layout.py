@@ -254,3 +254,61 @@ def test_the_same_spec_and_seed_build_bit_identical_packs(make):
         assert x.dtype == y.dtype and x.tobytes() == y.tobytes(), name
     assert a.contacts.pairs.tobytes() == b.contacts.pairs.tobytes()
     assert a.contacts.normal_force.tobytes() == b.contacts.normal_force.tobytes()
+
+
+# -- container and region geometry live in one home each --------------------------------------
+
+SHAPE_HOMES = {"particula_mj/container.py", "particula_mj/analysis/regions.py"}
+"""Where a container's or a region's shape may be branched on: the container's geometry
+(:mod:`particula_mj.container`) and the measurement Region's methods."""
+GRAIN_KIND_BRANCHES = {
+    # (module, comparison) -> how many: branches on a GRAIN's kind, a different concept
+    ("particula_mj/analysis/porosity.py", "s.kind in ('ellipsoid', 'cylinder')"): 1,
+    ("particula_mj/analysis/raster.py", "kind == 'box'"): 1,
+    ("particula_mj/analysis/raster.py", "s.kind == 'cylinder'"): 1,
+    ("particula_mj/analysis/raster.py", "s.kind in ('convex', 'box')"): 2,
+    ("particula_mj/io/particula/parameters.py", "kind == 'box'"): 2,
+    ("particula_mj/sim/mjx/toy.py", "walls == 'box'"): 1,  # the toy scene's wall geoms: planes or boxes
+}
+_SHAPE_WORDS = {"box", "cylinder"}
+
+
+def _shape_branches(source: str) -> list[str]:
+    """Comparisons with 'box' or 'cylinder' (alone or in a tuple), and is_round() calls, as text."""
+    hits = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Compare):
+            consts = [c for c in node.comparators if isinstance(c, ast.Constant)]
+            consts += [e for c in node.comparators if isinstance(c, (ast.Tuple, ast.List, ast.Set)) for e in c.elts
+                       if isinstance(e, ast.Constant)]
+            if any(c.value in _SHAPE_WORDS for c in consts):
+                hits.append(ast.unparse(node))
+        elif isinstance(node, ast.Call) and isinstance(node.func, (ast.Name, ast.Attribute)):
+            name = node.func.id if isinstance(node.func, ast.Name) else node.func.attr
+            if name == "is_round":
+                hits.append(ast.unparse(node))
+    return hits
+
+
+def test_the_shape_branch_finder_finds_branches():
+    src = ("if pack.container.kind == 'cylinder':\n    pass\n"
+           "ok = region.kind in ('box', 'cylinder')\n"
+           "r = is_round(c)\n"
+           "x = s.kind == 'sphere'\n")
+    assert _shape_branches(src) == ["pack.container.kind == 'cylinder'", "region.kind in ('box', 'cylinder')",
+                                    "is_round(c)"]
+
+
+def test_no_container_or_region_shape_branch_outside_its_home():
+    """Every branch on 'box'/'cylinder' outside container.py and analysis/regions.py (and the
+    grain factory, grains/) is a known branch on a grain's kind."""
+    from collections import Counter
+
+    found: Counter = Counter()
+    for path in sorted(PACKAGE.rglob("*.py")):
+        rel = path.relative_to(ROOT).as_posix()
+        if rel in SHAPE_HOMES or rel.startswith("particula_mj/grains/"):
+            continue
+        for text in _shape_branches(path.read_text()):
+            found[(rel, text)] += 1
+    assert dict(found) == GRAIN_KIND_BRANCHES
