@@ -58,6 +58,8 @@ CONES = ("pyramidal", "elliptic")
 PROTOCOLS = ("loose", "dense", "compacted")
 PRESETS = ("fast", "balanced", "accurate")
 SHAKE_WHEN = ("none", "during", "after", "both")
+MAX_THREADS = 256
+"""Largest solver.threads accepted."""
 LID_MODES = ("pressure", "height")
 
 
@@ -383,6 +385,14 @@ class SolverSettings:
         deposition_rate: grains released per simulated second; None: as fast as the
             overlap-free spawn region allows.
         drop_height: release height above the pile top, in mean diameters.
+        freeze_depth: burial freezing while grains are poured: a grain at rest whose top lies
+            more than this many mean diameters under the pile's local free surface becomes
+            static geometry, so only the surface layer is simulated (0: off). Phases that
+            shake or press run with every grain live; frozen grains keep their poses and are
+            live again for the output's contacts (see particula_mj.sim.burial).
+        freeze_interval: simulated seconds between burial checks.
+        threads: MuJoCo worker threads per simulation (collision and island solving in one
+            step); None: the cores available to the process.
     """
 
     preset: str = "balanced"
@@ -399,6 +409,9 @@ class SolverSettings:
     max_layer_time: float = 60.0
     deposition_rate: float | None = None
     drop_height: float = 2.0
+    freeze_depth: float = 4.0
+    freeze_interval: float = 0.1
+    threads: int | None = None
 
     def __post_init__(self):
         _choice("preset", self.preset, PRESETS)
@@ -420,6 +433,11 @@ class SolverSettings:
         _positive("max_layer_time", self.max_layer_time)
         _positive("deposition_rate", self.deposition_rate, allow_none=True)
         _positive("drop_height", self.drop_height)
+        _nonnegative("freeze_depth", self.freeze_depth)
+        _positive("freeze_interval", self.freeze_interval)
+        if self.threads is not None:
+            _require("threads", self.threads, isinstance(self.threads, int) and not isinstance(self.threads, bool)
+                     and 1 <= self.threads <= MAX_THREADS, f"must be an integer from 1 to {MAX_THREADS}")
 
 
 @dataclass(frozen=True)

@@ -51,6 +51,12 @@ def test_with_value_edits_one_nested_field():
      "layers[0].groups[0].size.high"),
     ("[solver]\nsolver = 'Jacobi'", "solver.solver"),
     ("[solver]\ntimestepp = 0.001", "solver.timestepp"),
+    ("[solver]\nthreads = 0", "solver.threads"),
+    ("[solver]\nthreads = 1.5", "solver.threads"),
+    ("[solver]\nthreads = true", "solver.threads"),
+    ("[solver]\nthreads = 100000", "solver.threads"),
+    ("[solver]\nfreeze_depth = -1", "solver.freeze_depth"),
+    ("[solver]\nfreeze_interval = 0", "solver.freeze_interval"),
     ("seed = 'abc'", "seed"),
 ])
 def test_bad_fields_are_named(text, field):

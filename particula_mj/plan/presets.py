@@ -71,6 +71,9 @@ class SolverOptions:
         max_layer_time: simulated s per layer before the run fails.
         deposition_rate: grains per simulated s, or None (as fast as space allows).
         drop_height: release height above the pile, in mean diameters.
+        freeze_depth: burial freezing depth, mean diameters (0: off).
+        freeze_interval: simulated s between burial checks.
+        threads: MuJoCo worker threads (1: none).
     """
 
     timestep: float
@@ -86,6 +89,9 @@ class SolverOptions:
     max_layer_time: float
     deposition_rate: float | None
     drop_height: float
+    freeze_depth: float = 0.0
+    freeze_interval: float = 0.1
+    threads: int = 1
 
     def to_dict(self) -> dict:
         from dataclasses import asdict
@@ -154,7 +160,20 @@ def resolve_solver(settings: SolverSettings, d_min: float, gravity: float = 9.81
         max_layer_time=settings.max_layer_time,
         deposition_rate=settings.deposition_rate,
         drop_height=settings.drop_height,
+        freeze_depth=settings.freeze_depth,
+        freeze_interval=settings.freeze_interval,
+        threads=settings.threads if settings.threads is not None else available_cores(),
     )
+
+
+def available_cores() -> int:
+    """CPU cores this process may run on (its affinity mask where the OS has one)."""
+    import os
+
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # macOS, Windows
+        return os.cpu_count() or 1
 
 
 def damping_ratio(restitution: float) -> float:

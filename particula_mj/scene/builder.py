@@ -214,23 +214,35 @@ def _mesh_name(sid: int, diameter: float, k: int) -> str:
 
 
 def add_grains(s: mujoco.MjSpec, pop: Population, indices: np.ndarray, opts: SolverOptions,
-               layout: SceneLayout) -> None:
-    """Add grains ``indices`` to ``s``, parked (no collisions, no gravity)."""
+               layout: SceneLayout, static_poses: np.ndarray | None = None) -> None:
+    """Add grains ``indices`` to ``s``: parked (free joint, no collisions, no gravity), or,
+    with ``static_poses``, as static colliding geometry (no joint) at those (k, 7) poses
+    (x, y, z, qw, qx, qy, qz), welded to the 'container' body when the scene has one (poses
+    in its frame, see :func:`to_frame`), else to the world."""
     existing = {m.name for m in s.meshes}
     rows = max(1, int(math.sqrt(len(indices))))
+    parent = s.worldbody
+    if static_poses is not None:
+        parent = s.body("container") or s.worldbody
     for j, i in enumerate(indices):
         i = int(i)
         grain = pop.shapes[pop.shape_id[i]]
         d = float(pop.diameter[i])
-        px = layout.park_origin[0] + (j % rows) * layout.park_spacing
-        py = layout.park_origin[1] + (j // rows) * layout.park_spacing
-        body = s.worldbody.add_body(name=f"grain{i}", pos=[px, py, layout.park_origin[2]])
-        body.add_freejoint(name=f"grain{i}")
-        body.gravcomp = 1.0
+        collide = 0
+        if static_poses is None:
+            px = layout.park_origin[0] + (j % rows) * layout.park_spacing
+            py = layout.park_origin[1] + (j // rows) * layout.park_spacing
+            body = parent.add_body(name=f"grain{i}", pos=[px, py, layout.park_origin[2]])
+            body.add_freejoint(name=f"grain{i}")
+            body.gravcomp = 1.0
+        else:
+            q = static_poses[j]
+            body = parent.add_body(name=f"grain{i}", pos=q[:3].tolist(), quat=q[3:7].tolist())
+            collide = 1
         mu = float(pop.friction[i])
         common = dict(friction=[mu, 0.005, 0.0001], condim=1 if mu == 0 else 3,
                       solref=[opts.solref_timeconst, damping_ratio(float(pop.restitution[i]))],
-                      solimp=list(opts.solimp) + [0.5, 2.0], contype=0, conaffinity=0)
+                      solimp=list(opts.solimp) + [0.5, 2.0], contype=collide, conaffinity=collide)
         if grain.primitive is not None:
             kind, size = grain.primitive
             size = [d * v for v in size] + [0.0] * (3 - len(size))
@@ -261,6 +273,28 @@ _GEOM_FIELDS = ("type", "size", "pos", "quat", "meshname", "friction", "condim",
                 "margin", "gap", "priority", "mass", "density", "contype", "conaffinity", "rgba", "group")
 
 
+def to_frame(qpos: np.ndarray, frame_pose: tuple[np.ndarray, np.ndarray] | None) -> np.ndarray:
+    """(k, 7) poses ``qpos`` (world frame) expressed in a body's frame.
+
+    Args:
+        qpos: (k, 7) positions and quaternions (x, y, z, qw, qx, qy, qz), world frame.
+        frame_pose: the body's world position (3,) and quaternion (4,); None: the world frame.
+    """
+    out = np.array(qpos, float).reshape(-1, 7)
+    if frame_pose is None:
+        return out
+    cpos, cquat = (np.asarray(v, float) for v in frame_pose)
+    inv = np.zeros(4)
+    mujoco.mju_negQuat(inv, cquat)
+    for q in out:
+        local = np.zeros(3)
+        mujoco.mju_rotVecQuat(local, q[:3] - cpos, inv)
+        lq = np.zeros(4)
+        mujoco.mju_mulQuat(lq, inv, q[3:7].copy())
+        q[:3], q[3:7] = local, lq
+    return out
+
+
 def cement_grains(s: mujoco.MjSpec, indices: np.ndarray, qpos: np.ndarray,
                   container_pose: tuple[np.ndarray, np.ndarray] | None = None) -> None:
     """Turn grains into static geometry at their current poses.
@@ -285,16 +319,8 @@ def cement_grains(s: mujoco.MjSpec, indices: np.ndarray, qpos: np.ndarray,
             body.quat = q[3:7].tolist()
             body.gravcomp = 0.0
             continue
-        pos, quat = np.asarray(q[:3], float), np.asarray(q[3:7], float)
-        if container_pose is not None:
-            cpos, cquat = (np.asarray(v, float) for v in container_pose)
-            inv = np.zeros(4)
-            mujoco.mju_negQuat(inv, cquat)
-            local = np.zeros(3)
-            mujoco.mju_rotVecQuat(local, pos - cpos, inv)
-            lq = np.zeros(4)
-            mujoco.mju_mulQuat(lq, inv, quat)
-            pos, quat = local, lq
+        local = to_frame(np.asarray(q, float)[None, :], container_pose)[0]
+        pos, quat = local[:3], local[3:7]
         geoms = [{f: getattr(g, f) for f in _GEOM_FIELDS} | {"name": g.name} for g in body.geoms]
         s.delete(body)
         new = container.add_body(name=name, pos=pos.tolist(), quat=quat.tolist())

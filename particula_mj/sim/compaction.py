@@ -89,7 +89,7 @@ from .. import container
 from ..pack import LID_ID, LidState
 from ..scene import builder
 from ..spec import Lid, Shaking
-from .cpu import CEMENTED, PARKED, RELEASED, Simulation
+from .cpu import PARKED, RELEASED, STATIC, Simulation
 from .monitor import collision_volumes, interior_solid_fraction
 from ..plan.population import Population
 from ..plan.presets import SolverOptions
@@ -339,7 +339,7 @@ class Shaker:
 def _grains_in_container_frame(sim: Simulation, shaker: Shaker | None) -> tuple[np.ndarray, np.ndarray]:
     """(positions (k, 3) in the container frame, ids) of every active grain, live and
     cemented (a cemented grain's recorded pose is its pose with the container at rest)."""
-    ids = np.flatnonzero((sim.status == RELEASED) | (sim.status == CEMENTED))
+    ids = np.flatnonzero((sim.status == RELEASED) | np.isin(sim.status, STATIC))
     pos = sim.poses()[ids, :3]
     live = sim.status[ids] == RELEASED
     if shaker is not None and live.any():
@@ -492,7 +492,7 @@ def lid_contacts(sim: Simulation):
 
 
 def _highest_top(sim: Simulation) -> float:
-    ids = np.flatnonzero((sim.status == RELEASED) | (sim.status == CEMENTED))
+    ids = np.flatnonzero((sim.status == RELEASED) | np.isin(sim.status, STATIC))
     if len(ids) == 0:
         return 0.0
     z = sim.poses()[ids, 2] + sim.pop.radius[ids]
@@ -578,7 +578,7 @@ def press(sim: Simulation, lid: Lid, progress=None) -> tuple[LidState, dict]:
                       f"{vmax:.3g} m/s, lid {abs(d.qvel[h.vadr]):.3g} m/s); raise lid.press_time", stacklevel=2)
     force, pen, n = lid_contacts(sim)
     height = lid_height(sim)
-    ids = np.flatnonzero((sim.status == RELEASED) | (sim.status == CEMENTED))
+    ids = np.flatnonzero((sim.status == RELEASED) | np.isin(sim.status, STATIC))
     above = int((sim.poses()[ids, 2] > height).sum())
     state = LidState(height=height, force=force, target_force=target, area=area)
     reached = lid.mode == "height" and abs(height - float(lid.height)) < LID_HEIGHT_TOLERANCE * d_mean

@@ -21,7 +21,9 @@ from ..scene import builder
 from ..plan.population import Population
 from ..plan.presets import SolverOptions
 
-PENDING, PARKED, RELEASED, CEMENTED, REMOVED = range(5)
+PENDING, PARKED, RELEASED, CEMENTED, REMOVED, FROZEN = range(6)
+STATIC = (CEMENTED, FROZEN)
+"""Statuses of grains that are static geometry in the scene (no joint)."""
 _WARNINGS = ("mjWARN_INERTIA", "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL",
              "mjWARN_BADQPOS", "mjWARN_BADQVEL", "mjWARN_BADQACC", "mjWARN_BADCTRL")
 
@@ -37,6 +39,34 @@ class StepTimer:
     @property
     def total_s(self) -> float:
         return time.perf_counter() - self.started
+
+
+def _copy_state(m0: mujoco.MjModel, d0: mujoco.MjData, m1: mujoco.MjModel, d1: mujoco.MjData) -> None:
+    """Copy time, the container's and lid's joint states and the actuators' controls and
+    activations from one compiled scene to another, by name (grains: see
+    :meth:`Simulation.rebuild`)."""
+    d1.time = d0.time
+    for j in range(m1.njnt):
+        name = mujoco.mj_id2name(m1, mujoco.mjtObj.mjOBJ_JOINT, j)
+        if name is None or name.startswith("grain"):
+            continue
+        j0 = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_JOINT, name)
+        if j0 < 0 or m1.jnt_type[j] != m0.jnt_type[j0] or m1.jnt_type[j] in _MULTI_DOF:
+            continue
+        d1.qpos[m1.jnt_qposadr[j]] = d0.qpos[m0.jnt_qposadr[j0]]
+        d1.qvel[m1.jnt_dofadr[j]] = d0.qvel[m0.jnt_dofadr[j0]]
+        d1.qacc_warmstart[m1.jnt_dofadr[j]] = d0.qacc_warmstart[m0.jnt_dofadr[j0]]
+    for a in range(m1.nu):
+        a0 = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_ACTUATOR, mujoco.mj_id2name(m1, mujoco.mjtObj.mjOBJ_ACTUATOR, a))
+        if a0 < 0:
+            continue
+        d1.ctrl[a] = d0.ctrl[a0]
+        n = m1.actuator_actnum[a]
+        if n and n == m0.actuator_actnum[a0]:
+            d1.act[m1.actuator_actadr[a]:m1.actuator_actadr[a] + n] = d0.act[m0.actuator_actadr[a0]:m0.actuator_actadr[a0] + n]
+
+
+_MULTI_DOF = (int(mujoco.mjtJoint.mjJNT_FREE), int(mujoco.mjtJoint.mjJNT_BALL))
 
 
 class Simulation:
@@ -57,10 +87,13 @@ class Simulation:
         self.status = np.full(pop.n, PENDING, dtype=np.int8)
         self.final_pose = np.zeros((pop.n, 7))
         self.final_pose[:, 3] = 1.0
+        self.static_pose = self.final_pose.copy()  # static grains' poses in their parent body's frame
         self.timer = StepTimer()
         self.warnings: dict[str, int] = {}
+        self.empty_scene = spec.copy()  # the scene before any grain: what rebuild() starts from
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
+        self._attach_threads()
         self._index()
 
     # -- structure ------------------------------------------------------------------------
@@ -85,7 +118,7 @@ class Simulation:
                 continue
             b = m.body(f"grain{i}").id
             self.body[i] = b
-            if self.status[i] != CEMENTED:
+            if self.status[i] not in STATIC:
                 j = m.body_jntadr[b]
                 self.qadr[i] = m.jnt_qposadr[j]
                 self.vadr[i] = m.jnt_dofadr[j]
@@ -99,10 +132,67 @@ class Simulation:
         self._qidx = (self.qadr[:, None] + np.arange(7)[None, :])
         self._vidx = (self.vadr[:, None] + np.arange(6)[None, :])
 
+    def _attach_threads(self) -> None:
+        """Give new MjData a thread pool of ``opts.threads`` workers (more than one)."""
+        if self.opts.threads > 1:
+            mujoco.mju_threadpool(self.data, self.opts.threads)
+
     def recompile(self) -> None:
         """Recompile after a structural edit of ``self.spec``, keeping the state."""
         self.model, self.data = self.spec.recompile(self.model, self.data)
+        self._attach_threads()
         self._index()
+
+    def rebuild(self) -> None:
+        """Build the scene anew from the grains' statuses and compile it, keeping the state:
+        parked and released grains on free joints, cemented and frozen grains as static
+        geometry at :attr:`static_pose`. Costs O(n) (MjSpec.delete costs O(n) per element,
+        so deleting k joints from a big scene costs O(k n)); used by :meth:`freeze` and
+        :meth:`thaw`."""
+        old_model, old_data, old_qidx, old_vidx = self.model, self.data, self._qidx, self._vidx
+        moving = np.flatnonzero((self.status == PARKED) | (self.status == RELEASED))
+        static = np.flatnonzero(np.isin(self.status, STATIC))
+        s = self.empty_scene.copy()
+        builder.add_grains(s, self.pop, moving, self.opts, self.layout)
+        builder.set_released_in_spec(s, np.flatnonzero(self.status == RELEASED))
+        builder.add_grains(s, self.pop, static, self.opts, self.layout, static_poses=self.static_pose[static])
+        self.spec, self.model = s, s.compile()
+        self.data = mujoco.MjData(self.model)
+        self._attach_threads()
+        self._index()
+        _copy_state(old_model, old_data, self.model, self.data)
+        keep = moving[old_qidx[moving, 0] >= 0]
+        for name, old, new in (("qpos", old_qidx, self._qidx), ("qvel", old_vidx, self._vidx),
+                               ("qacc_warmstart", old_vidx, self._vidx)):
+            getattr(self.data, name)[new[keep].ravel()] = getattr(old_data, name)[old[keep].ravel()]
+        thawed = moving[old_qidx[moving, 0] < 0]
+        self.data.qpos[self._qidx[thawed].ravel()] = self.final_pose[thawed].ravel()
+        mujoco.mj_forward(self.model, self.data)
+
+    def _frame_pose(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """World pose of the 'container' body (static grains are welded to it), or None."""
+        cb = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, "container")
+        if cb < 0:
+            return None
+        mujoco.mj_kinematics(self.model, self.data)
+        return self.data.xpos[cb].copy(), self.data.xquat[cb].copy()
+
+    def freeze(self, indices: np.ndarray) -> None:
+        """Make released grains static geometry at their current poses (burial freezing,
+        :mod:`.burial`); :meth:`thaw` makes them live again."""
+        q = self.qpos(indices)
+        self.final_pose[indices] = q
+        self.static_pose[indices] = builder.to_frame(q, self._frame_pose())
+        self.status[indices] = FROZEN
+        self.rebuild()
+
+    def thaw(self) -> None:
+        """Release every frozen grain at its frozen pose, at rest (nothing to do when none is
+        frozen)."""
+        frozen = np.flatnonzero(self.status == FROZEN)
+        if len(frozen):
+            self.status[frozen] = RELEASED
+            self.rebuild()
 
     def add_layer(self, indices: np.ndarray) -> None:
         """Add grains (parked) to the scene and recompile."""
@@ -113,16 +203,18 @@ class Simulation:
         self.recompile()
 
     def cement(self, indices: np.ndarray) -> None:
-        """Make grains static at their current poses."""
+        """Make grains static at their current poses (frozen grains already are)."""
+        frozen = indices[self.status[indices] == FROZEN]
+        indices = indices[self.status[indices] != FROZEN]
+        self.status[frozen] = CEMENTED
+        if len(indices) == 0:
+            return
         q = self.qpos(indices)
         builder.set_released_in_spec(self.spec, np.flatnonzero(self.status == RELEASED))
-        cb = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, "container")
-        pose = None
-        if cb >= 0:  # shaker: cemented grains are welded to the container, in its frame
-            mujoco.mj_kinematics(self.model, self.data)
-            pose = (self.data.xpos[cb].copy(), self.data.xquat[cb].copy())
+        pose = self._frame_pose()  # shaker: cemented grains are welded to the container, in its frame
         builder.cement_grains(self.spec, indices, q, pose)
         self.final_pose[indices] = q
+        self.static_pose[indices] = builder.to_frame(q, pose)
         self.status[indices] = CEMENTED
         self.recompile()
 
@@ -177,7 +269,7 @@ class Simulation:
         self.status[indices] = RELEASED
 
     def live(self) -> np.ndarray:
-        """Ids of released, moving (not cemented/removed) grains."""
+        """Ids of released, moving (not cemented/frozen/removed) grains."""
         return np.flatnonzero(self.status == RELEASED)
 
     def speeds(self, indices: np.ndarray) -> np.ndarray:

@@ -21,14 +21,19 @@ from ..plan.population import plan_population
 from ..spec import Layer, PackSpec
 from . import compaction
 from .assemble import finish_pack, new_pack_scene, provenance
-from .cpu import CEMENTED, Simulation
+from .burial import BurialFreezer
+from .cpu import STATIC, Simulation
 from .deposit import Depositor, pile_top
 from .settle import Progress, report, run_until_rest, tick_steps
 
 
 def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.random.Generator,
-               gravity: float, progress: Progress | None, on_tick=None) -> dict:
+               gravity: float, progress: Progress | None, on_tick=None, after_tick=None) -> dict:
     """Release a layer's grains and let them settle.
+
+    Args:
+        on_tick, after_tick: optional callables(sim) run before / after each tick (shaking;
+            burial freezing, :mod:`.burial`).
 
     Returns:
         diagnostics of the layer (release time, settle time, max speed, kinetic energy).
@@ -45,7 +50,7 @@ def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.rando
         if on_tick is not None:
             on_tick(sim)
         live = sim.live()
-        fixed = np.flatnonzero(sim.status == CEMENTED)  # cemented grains are part of the pile
+        fixed = np.flatnonzero(np.isin(sim.status, STATIC))  # cemented and frozen grains are part of the pile
         ids = np.concatenate([live, fixed])
         pos = np.vstack([sim.qpos(live)[:, :3], sim.final_pose[fixed, :3]])
         speed = np.concatenate([sim.speeds(live), np.zeros(len(fixed))])
@@ -55,13 +60,16 @@ def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.rando
         if rel is not None:
             sim.release(rel.indices, rel.position, rel.quaternion, rel.velocity)
         sim.step(nstep)
+        if after_tick is not None:
+            after_tick(sim)
         report(sim, progress, layer.name)
         if sim.data.time - t0 > opts.max_layer_time:
             raise LayerNotSettled(f"layer '{layer.name}': only {len(indices) - len(dep.pending)} of {len(indices)} "
                                   f"grains released after {opts.max_layer_time} s simulated: raise "
                                   f"solver.max_layer_time or solver.deposition_rate")
     release_time = sim.data.time - t0
-    diag = run_until_rest(sim, layer.rest_time, opts.max_layer_time, f"layer '{layer.name}'", progress, on_tick)
+    diag = run_until_rest(sim, layer.rest_time, opts.max_layer_time, f"layer '{layer.name}'", progress, on_tick,
+                          after_tick)
     diag["release_time"] = release_time
     return diag
 
@@ -97,8 +105,14 @@ def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
                 continue
             sim.add_layer(idx)
             during = shaker.tick if shaker is not None and layer.shake in ("during", "both") else None
-            diag = pour_layer(sim, idx, layer, rng, spec.gravity, bar, during)
+            freezer = None
+            if opts.freeze_depth > 0 and during is None:  # shaking while pouring needs every grain live
+                freezer = BurialFreezer(opts.freeze_depth, opts.freeze_interval, spec.gravity)
+            diag = pour_layer(sim, idx, layer, rng, spec.gravity, bar, during, freezer)
+            if freezer is not None:
+                diag.update(freezer.diagnostics())
             if shaker is not None and layer.shake in ("after", "both"):
+                sim.thaw()
                 diag["shake"] = compaction.shake_until_plateau(sim, shaker, spec.shaking, bar)
             if layer.cement:
                 sim.cement(idx)
@@ -108,6 +122,9 @@ def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
             layers.append(diag)
             wall[f"layer{k}"] = diag["wall_time"]
         lid_state = None
+        t = time.perf_counter()
+        sim.thaw()  # shaking and pressing move the whole pack; the output's contacts need every grain
+        wall["thaw"] = time.perf_counter() - t
         if spec.protocol in ("dense", "compacted"):
             t = time.perf_counter()
             layers.append({"protocol_shake": compaction.shake_until_plateau(sim, shaker, spec.shaking, bar)})

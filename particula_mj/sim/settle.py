@@ -115,7 +115,7 @@ def settle(sim: Simulation, min_time: float, max_time: float, label: str, progre
 
 
 def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str,
-                   progress: Progress | None = None, on_tick=None) -> dict:
+                   progress: Progress | None = None, on_tick=None, after_tick=None) -> dict:
     """:func:`settle`, and a layer that does not come to rest is an error.
 
     Returns:
@@ -124,7 +124,7 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
     Raises:
         LayerNotSettled: after ``max_time`` simulated seconds.
     """
-    out = settle(sim, min_time, max_time, label, progress, on_tick)
+    out = settle(sim, min_time, max_time, label, progress, on_tick, after_tick)
     if not out.at_rest:
         raise LayerNotSettled(
             f"{label}: not at rest after {out.time:.2f} s simulated (fastest grain {out.max_speed:.3g} m/s, settle "
