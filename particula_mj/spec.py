@@ -393,6 +393,10 @@ class SolverSettings:
         freeze_interval: simulated seconds between burial checks.
         threads: MuJoCo worker threads per simulation (collision and island solving in one
             step); None: the cores available to the process.
+        quench_after: simulated seconds a rest phase (a layer's rest, settling after
+            shaking) runs as it is before the grains' motion is damped (time constant twice
+            the free-fall time over the smallest grain) until they are at rest: frictionless
+            grains slide and rattle with no friction to stop them. inf: never.
     """
 
     preset: str = "balanced"
@@ -412,6 +416,7 @@ class SolverSettings:
     freeze_depth: float = 4.0
     freeze_interval: float = 0.1
     threads: int | None = None
+    quench_after: float = 2.0
 
     def __post_init__(self):
         _choice("preset", self.preset, PRESETS)
@@ -435,6 +440,9 @@ class SolverSettings:
         _positive("drop_height", self.drop_height)
         _nonnegative("freeze_depth", self.freeze_depth)
         _positive("freeze_interval", self.freeze_interval)
+        _require("quench_after", self.quench_after, isinstance(self.quench_after, (int, float))
+                 and not isinstance(self.quench_after, bool) and self.quench_after > 0,
+                 "must be a number > 0 (inf: never)")
         if self.threads is not None:
             _require("threads", self.threads, isinstance(self.threads, int) and not isinstance(self.threads, bool)
                      and 1 <= self.threads <= MAX_THREADS, f"must be an integer from 1 to {MAX_THREADS}")

@@ -74,6 +74,8 @@ class SolverOptions:
         freeze_depth: burial freezing depth, mean diameters (0: off).
         freeze_interval: simulated s between burial checks.
         threads: MuJoCo worker threads (1: none).
+        quench_after: simulated s of a rest phase before the grains' motion is damped (inf: never).
+        quench_tau: time constant of that damping, s.
     """
 
     timestep: float
@@ -92,12 +94,19 @@ class SolverOptions:
     freeze_depth: float = 0.0
     freeze_interval: float = 0.1
     threads: int = 1
+    quench_after: float = math.inf
+    quench_tau: float = 0.0
 
     def to_dict(self) -> dict:
         from dataclasses import asdict
 
         return asdict(self)
 
+
+QUENCH_TAU = 2.0
+"""Damping time constant of a quenched rest phase, in free-fall times sqrt(d_min / g): a
+grain falling under it reaches at most QUENCH_TAU sqrt(g d_min) (0.63 m/s for 1 cm grains),
+and a sliding one stops within a few time constants."""
 
 LOAD_DEPTH = 20.0
 """Pile depth, in smallest diameters, whose weight the presets' relative timesteps are tuned
@@ -163,6 +172,8 @@ def resolve_solver(settings: SolverSettings, d_min: float, gravity: float = 9.81
         freeze_depth=settings.freeze_depth,
         freeze_interval=settings.freeze_interval,
         threads=settings.threads if settings.threads is not None else available_cores(),
+        quench_after=float(settings.quench_after),
+        quench_tau=QUENCH_TAU * t_free,
     )
 
 

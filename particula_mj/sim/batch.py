@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 import os
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -128,7 +128,9 @@ def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | No
         import multiprocessing as mp
         from concurrent.futures import ProcessPoolExecutor
 
-        with ProcessPoolExecutor(max_workers=min(workers, len(specs)), mp_context=mp.get_context("spawn")) as ex:
+        pool = min(workers, len(specs))
+        specs = [_share_cores(s, pool) for s in specs]
+        with ProcessPoolExecutor(max_workers=pool, mp_context=mp.get_context("spawn")) as ex:
             return list(ex.map(build_one, specs, [out_dir] * len(specs), [wall_band] * len(specs)))
     if backend == "dask":
         from dask.distributed import Client, LocalCluster
@@ -148,6 +150,16 @@ def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | No
     from .mjx.pour import run_specs_mjx  # noqa: PLC0415  (GPU path, optional)
 
     return run_specs_mjx(specs, out_dir=out_dir, wall_band=wall_band)
+
+
+def _share_cores(spec: PackSpec, processes: int) -> PackSpec:
+    """A spec whose MuJoCo thread count (None: every core) is its share of the cores among
+    ``processes`` worker processes (thread pools give bit-identical packs at any count)."""
+    if spec.solver.threads is not None:
+        return spec
+    from ..plan.presets import available_cores
+
+    return replace(spec, solver=replace(spec.solver, threads=max(1, available_cores() // processes)))
 
 
 def realizations(spec: PackSpec, n: int, backend: str = "cpu", **kwargs) -> list[Summary]:

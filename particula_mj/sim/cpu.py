@@ -90,6 +90,7 @@ class Simulation:
         self.static_pose = self.final_pose.copy()  # static grains' poses in their parent body's frame
         self.timer = StepTimer()
         self.warnings: dict[str, int] = {}
+        self.damping_tau: float | None = None  # see set_damping
         self.empty_scene = spec.copy()  # the scene before any grain: what rebuild() starts from
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
@@ -131,6 +132,26 @@ class Simulation:
         self.lid_body = lid
         self._qidx = (self.qadr[:, None] + np.arange(7)[None, :])
         self._vidx = (self.vadr[:, None] + np.arange(6)[None, :])
+        self._apply_damping()
+
+    def set_damping(self, tau: float | None) -> None:
+        """Damp every released grain's motion with time constant ``tau`` s (linear dofs
+        mass / tau, angular dofs principal inertia / tau, as joint damping, which MuJoCo
+        integrates implicitly), or remove that damping (None). It survives recompiles."""
+        self.damping_tau = tau
+        self._apply_damping()
+
+    def _apply_damping(self) -> None:
+        m = self.model
+        grains = np.flatnonzero(self.vadr >= 0)
+        if len(grains) == 0:
+            return
+        if self.damping_tau is None:
+            m.dof_damping[self._vidx[grains].ravel()] = 0.0
+            return
+        b = self.body[grains]
+        per_dof = np.hstack([np.repeat(m.body_mass[b][:, None], 3, axis=1), m.body_inertia[b]]) / self.damping_tau
+        m.dof_damping[self._vidx[grains].ravel()] = per_dof.ravel()
 
     def _attach_threads(self) -> None:
         """Give new MjData a thread pool of ``opts.threads`` workers (more than one)."""

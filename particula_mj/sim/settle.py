@@ -9,6 +9,7 @@ force ramp, a penetration record). :class:`Progress` is the optional terminal ba
 
 from __future__ import annotations
 
+import math
 import sys
 from dataclasses import dataclass
 from typing import Callable
@@ -68,18 +69,26 @@ class Settled:
         at_rest: the rest test passed (False: ``max_time`` ran out).
         time: simulated seconds spent.
         max_speed: fastest live grain at the last tick, m/s.
+        quenched_after: simulated s after which the grains' motion was damped (None: never).
     """
 
     at_rest: bool
     time: float
     max_speed: float
+    quenched_after: float | None = None
 
 
 def settle(sim: Simulation, min_time: float, max_time: float, label: str, progress: Progress | None = None,
            on_tick: Callable[[Simulation], None] | None = None,
            after_tick: Callable[[Simulation], None] | None = None,
-           still: Callable[[], bool] | None = None) -> Settled:
+           still: Callable[[], bool] | None = None, quench_after: float = math.inf) -> Settled:
     """Step in ticks until at rest (see the module docstring) or ``max_time`` s have passed.
+
+    After ``quench_after`` s without rest, every live grain's motion is damped with the time
+    constant ``solver`` quench_tau until the loop ends (:meth:`.cpu.Simulation.set_damping`):
+    frictionless grains slide on flat floors and rattle in their cages with nothing but
+    contact damping to stop them, so their speeds may never all fall below the settle speed.
+    Damping makes no force at rest, so it does not move the state a pack rests in.
 
     Args:
         sim: the simulation.
@@ -90,14 +99,26 @@ def settle(sim: Simulation, min_time: float, max_time: float, label: str, progre
         on_tick: callable(sim) run before each tick (shaking, lid control...).
         after_tick: callable(sim) run after each tick, before the rest test.
         still: extra rest condition, checked with the speeds at each tick end.
+        quench_after: simulated s before the motion is damped (inf: never).
 
     Returns:
-        Whether it came to rest, the time spent and the last fastest speed.
+        Whether it came to rest, the time spent, the last fastest speed, when damping began.
     """
+    try:
+        return _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, still, quench_after)
+    finally:
+        sim.set_damping(None)
+
+
+def _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, still, quench_after) -> Settled:
     nstep = tick_steps(sim.opts)
     t0 = sim.data.time
     calm = 0
+    quenched = None
     while True:
+        if quenched is None and sim.data.time - t0 >= quench_after:
+            quenched = sim.data.time - t0
+            sim.set_damping(sim.opts.quench_tau)
         if on_tick is not None:
             on_tick(sim)
         sim.step(nstep)
@@ -109,28 +130,32 @@ def settle(sim: Simulation, min_time: float, max_time: float, label: str, progre
         elapsed = sim.data.time - t0
         report(sim, progress, label)
         if calm >= SETTLE_CHECKS and elapsed >= min_time:
-            return Settled(True, elapsed, vmax)
+            return Settled(True, elapsed, vmax, quenched)
         if elapsed > max_time:
-            return Settled(False, elapsed, vmax)
+            return Settled(False, elapsed, vmax, quenched)
 
 
 def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str,
                    progress: Progress | None = None, on_tick=None, after_tick=None) -> dict:
-    """:func:`settle`, and a layer that does not come to rest is an error.
+    """:func:`settle` (quenched after ``solver.quench_after`` s), and a layer that does not
+    come to rest is an error.
 
     Returns:
-        diagnostics: simulated time, final max speed, kinetic energy.
+        diagnostics: simulated time, final max speed, kinetic energy, and when the motion
+        was damped (``quenched_after``, s; None: never).
 
     Raises:
         LayerNotSettled: after ``max_time`` simulated seconds.
     """
-    out = settle(sim, min_time, max_time, label, progress, on_tick, after_tick)
+    out = settle(sim, min_time, max_time, label, progress, on_tick, after_tick, quench_after=sim.opts.quench_after)
     if not out.at_rest:
+        damped = f", damped from {out.quenched_after:.2f} s" if out.quenched_after is not None else ""
         raise LayerNotSettled(
             f"{label}: not at rest after {out.time:.2f} s simulated (fastest grain {out.max_speed:.3g} m/s, settle "
-            f"speed {sim.opts.settle_speed:.3g} m/s): raise solver.max_layer_time, or use preset 'accurate' / a "
-            f"smaller solver.timestep if grains keep jittering")
-    return {"time": out.time, "max_speed": out.max_speed, "kinetic_energy": sim.kinetic_energy()}
+            f"speed {sim.opts.settle_speed:.3g} m/s{damped}): raise solver.max_layer_time, or use preset 'accurate' / "
+            f"a smaller solver.timestep if grains keep jittering")
+    return {"time": out.time, "max_speed": out.max_speed, "kinetic_energy": sim.kinetic_energy(),
+            "quenched_after": out.quenched_after}
 
 
 __all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "Progress", "tick_steps", "report", "Settled", "settle",
