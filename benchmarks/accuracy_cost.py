@@ -23,14 +23,20 @@ a setting gives another realization of the pack. The reference is therefore also
 (``sd_phi``, ``sd_Z``) is printed next to each error. An error within ~1.4 x that spread
 (the spread of a difference of two realizations) is indistinguishable from noise.
 
+**Presets ranked on statistics** (``--part presets``, issue 16): each preset runs over
+``--seeds`` seeds too, and its error is the difference of its mean from the reference's mean
+with a 95 % confidence interval (Welch's t); a preset whose interval contains 0 has an error
+not distinguishable from zero at that number of seeds (the table marks it ``~0``).
+
 Cost is the CPU time of the process building the pack (``time.process_time``; MuJoCo steps
 on one thread), which a shared machine's load inflates far less than wall time; wall time is
 recorded too. Runs are cached in the JSON file (``--json``), keyed by scene, variant and seed, so parts can
 run in separate processes (e.g. the reference on one core, the variants on the other) and the
 report can be rebuilt without rerunning::
 
-    python benchmarks/accuracy_cost.py --part reference &     # ~10 min on a 2-core machine
-    python benchmarks/accuracy_cost.py --part variants        # ~15 min
+    python benchmarks/accuracy_cost.py --part reference &     # 5 seeds a scene
+    python benchmarks/accuracy_cost.py --part presets         # the presets over 5 seeds a scene
+    python benchmarks/accuracy_cost.py --part variants        # the one-knob sweep (seed 0)
     python benchmarks/accuracy_cost.py --part report          # table, JSON, benchmarks/accuracy_cost.png
 
 ``--part all`` runs everything in one process. A run that fails (diverges, or does not come to
@@ -200,6 +206,8 @@ VARIANTS = {
     "sweep base": _sweep,
     **{name: (lambda knob: lambda s, d: knob(_sweep(s, d), d))(knob) for name, knob in KNOBS.items()},
 }
+PRESET_VARIANTS = ("preset fast", "preset balanced", "preset accurate")
+"""Variants run over ``--seeds`` seeds and ranked on statistics (:func:`ranked`)."""
 SHAPE_ONLY = ("hull cap 16", "hull cap 64")
 """Variants that only matter for mesh grains (skipped for sphere scenes)."""
 
@@ -279,6 +287,8 @@ def run_part(part: str, args, path: Path) -> None:
         todo += [(s, "reference", seed) for seed in range(args.ref_seeds) for s in args.scenes]
     if part in ("variants", "all"):
         todo += [(s, v, 0) for v in args.variants for s in args.scenes if applies(v, s)]
+    if part in ("presets", "all"):
+        todo += [(s, v, seed) for seed in range(args.seeds) for v in PRESET_VARIANTS for s in args.scenes]
     for scene, variant, seed in todo:
         k = key(scene, variant, seed, args.n)
         if k in load_cache(path) and not args.force:
@@ -347,6 +357,67 @@ def summarize(runs: dict, n: int, scenes, variants) -> tuple[list[dict], dict]:
     return table, spread
 
 
+def ranked(runs: dict, n: int, scenes, variants=PRESET_VARIANTS) -> dict:
+    """Each variant's interior-porosity and coordination error against the reference, on
+    statistics: per scene, the difference of the means over seeds (variant - reference) with
+    its 95 % confidence interval (Welch's t, unequal variances), and whether it is
+    distinguishable from zero (the interval excludes 0); the cost is the median CPU s per run.
+
+    Returns:
+        {variant: {scene: {...}}} and, per variant, 'worst': the largest |difference| and the
+        largest interval bound away from zero over the scenes.
+    """
+    from scipy.stats import ttest_ind
+
+    def values(scene, variant, field):
+        return np.array([r[field] for k, r in runs.items() if k.startswith(f"{scene}|{variant}|")
+                         and k.endswith(f"|{n}") and r.get("ok") and math.isfinite(r.get(field, math.nan))])
+
+    out = {}
+    for v in variants:
+        per = {}
+        for s in scenes:
+            row = {}
+            for field, name in (("porosity_interior", "phi"), ("coordination", "Z")):
+                x, ref = values(s, v, field), values(s, "reference", field)
+                if len(x) < 2 or len(ref) < 2:
+                    continue
+                ci = ttest_ind(x, ref, equal_var=False).confidence_interval(0.95)
+                row[name] = {"diff": float(x.mean() - ref.mean()), "low": float(ci.low), "high": float(ci.high),
+                             "zero_excluded": bool(ci.low > 0 or ci.high < 0), "seeds": len(x), "ref_seeds": len(ref),
+                             "mean": float(x.mean()), "ref_mean": float(ref.mean()), "sd": float(x.std(ddof=1)),
+                             "ref_sd": float(ref.std(ddof=1))}
+            cpu = [r["cpu_s"] for k, r in runs.items() if k.startswith(f"{s}|{v}|") and k.endswith(f"|{n}")]
+            row["cpu_s"] = float(np.median(cpu)) if cpu else math.nan
+            row["failed"] = sum(1 for k, r in runs.items() if k.startswith(f"{s}|{v}|") and k.endswith(f"|{n}")
+                                and not r.get("ok"))
+            per[s] = row
+        phis = [r["phi"] for r in per.values() if "phi" in r]
+        per["worst"] = {"abs_diff": max((abs(p["diff"]) for p in phis), default=math.nan),
+                        "bound": max((max(abs(p["low"]), abs(p["high"])) for p in phis), default=math.nan),
+                        "cpu_s": float(sum(r["cpu_s"] for k, r in per.items() if k != "worst"))}
+        out[v] = per
+    return out
+
+
+def print_ranked(rank: dict, scenes) -> None:
+    base = rank.get("preset balanced", {}).get("worst", {}).get("cpu_s", math.nan)
+    print("\npresets ranked on statistics: interior porosity, mean over seeds - reference mean, 95 % CI (Welch)")
+    print(f"{'variant':16} {'CPU x bal':>9}  " + "  ".join(f"{s:>28}" for s in scenes) + "   worst |d| (bound)")
+    for v, per in rank.items():
+        cells = []
+        for s in scenes:
+            p = per.get(s, {}).get("phi")
+            if p is None:
+                cells.append(f"{'n/a':>28}")
+                continue
+            mark = "" if p["zero_excluded"] else " ~0"
+            cells.append(f"{p['diff']:+.4f} [{p['low']:+.4f},{p['high']:+.4f}]{mark:3}".rjust(28))
+        w = per["worst"]
+        print(f"{v:16} {w['cpu_s'] / base:9.2f}  " + "  ".join(cells) + f"   {w['abs_diff']:.4f} ({w['bound']:.4f})")
+    print("(~0: the interval contains 0 - the error is not distinguishable from zero at this number of seeds)")
+
+
 def pareto(points: list[tuple[float, float]]) -> list[int]:
     """Indices of the non-dominated points (lower time and lower error), sorted by time."""
     idx = [i for i, (t, e) in enumerate(points) if math.isfinite(t) and math.isfinite(e)]
@@ -383,9 +454,11 @@ def report(path: Path, args) -> None:
         else:
             print(f"{r['variant']:18} {r['cpu_s']:7.1f} {rel:6.2f} {r['wall_s']:7.1f}  all failed: "
                   + "; ".join(f"{s}: {e[:60]}" for s, e in r["errors"].items()))
+    rank = ranked(runs, args.n, args.scenes)
+    print_ranked(rank, args.scenes)
     data = json.loads(path.read_text())
     data["summary"] = {"table": table, "spread": spread, "sd_phi": sd_phi, "sd_Z": sd_z, "n": args.n,
-                       "scenes": list(args.scenes)}
+                       "scenes": list(args.scenes), "ranked": rank}
     path.write_text(json.dumps(data, indent=1, default=float))
     plot(table, sd_phi, sd_z, Path(args.plot))
     print(f"\nwrote {path} and {args.plot}")
@@ -431,11 +504,12 @@ def plot(table: list[dict], sd_phi: float, sd_z: float, out: Path) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--part", choices=("all", "reference", "variants", "report"), default="all")
+    ap.add_argument("--part", choices=("all", "reference", "variants", "presets", "report"), default="all")
     ap.add_argument("--n", type=int, default=300, help="grains per scene")
     ap.add_argument("--scenes", nargs="+", default=list(SCENES), choices=SCENES)
     ap.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS), metavar="VARIANT")
-    ap.add_argument("--ref-seeds", type=int, default=3, help="reference realizations (spread)")
+    ap.add_argument("--ref-seeds", type=int, default=5, help="reference realizations")
+    ap.add_argument("--seeds", type=int, default=5, help="realizations of each preset (--part presets)")
     ap.add_argument("--wall-band", type=float, default=1.5, help="interior porosity band, mean diameters")
     ap.add_argument("--max-time", type=float, default=10.0, help="simulated s per layer before a run fails")
     ap.add_argument("--json", default=str(HERE / "accuracy_cost.json"))
@@ -445,7 +519,7 @@ def main() -> None:
     path = Path(args.json)
     if args.part != "report":
         run_part(args.part, args, path)
-    if args.part in ("all", "report", "variants"):
+    if args.part in ("all", "report", "variants", "presets"):
         report(path, args)
 
 

@@ -37,7 +37,7 @@ Sleeping: MuJoCo never lets an actuated tree sleep by default, and such a contai
 keep every grain touching it awake, so the builder allows the container to sleep with the
 resting pack. A sleeping container ignores its servos (measured: not even their activations
 integrate), so sleeping is switched off while shaking and back on afterwards (see
-:func:`_set_sleep`); the pack falls asleep again by MuJoCo's own test.
+:func:`.settle.set_sleep`); the pack falls asleep again by MuJoCo's own test.
 
 **Plateau.** Every shaking step the interior solid fraction is estimated
 (:func:`particula_mj.sim.monitor.interior_solid_fraction`: equivalent spheres, analytic slab
@@ -93,7 +93,7 @@ from .cpu import PARKED, RELEASED, STATIC, Simulation
 from .monitor import collision_volumes, interior_solid_fraction
 from ..plan.population import Population
 from ..plan.presets import SolverOptions
-from .settle import report, run_until_rest, settle
+from .settle import report, run_until_rest, set_sleep, settle
 
 OMEGA_DT = 0.8
 """Container servo natural frequency x timestep (explicit spring term: keep well below 2)."""
@@ -142,23 +142,6 @@ def servo_gains(inertia: float, timestep: float, omega_dt: float = OMEGA_DT,
     """
     omega = omega_dt / timestep
     return inertia * omega ** 2, 2.0 * damping * inertia * omega
-
-
-def _set_sleep(sim: Simulation, on: bool) -> None:
-    """Switch MuJoCo's island sleeping on (when the solver options allow it) or off.
-
-    Measured on mujoco 4.0.1: a container asleep with its pack does not move when its
-    servo targets change (the island stays asleep), so shaking runs with sleeping off;
-    switching the flag off wakes every tree, and once it is back on, trees fall asleep
-    again by MuJoCo's own test (a shaken 300-grain pack was asleep 0.1 s after shaking).
-    A recompile (a new layer) restores the flag from the spec.
-    """
-    flag = int(mujoco.mjtEnableBit.mjENBL_SLEEP)
-    m = sim.model
-    if on and sim.opts.sleep:
-        m.opt.enableflags |= flag
-    else:
-        m.opt.enableflags &= ~flag
 
 
 @dataclass
@@ -291,7 +274,7 @@ class Shaker:
         (default: one period)."""
         self.shaking_now = True
         self.homing = False
-        _set_sleep(sim, False)
+        set_sleep(sim, False)
         self._ramp_to(sim, self.random_target(), self.period if duration is None else duration)
 
     def start_home(self, sim: Simulation, duration: float | None = None) -> None:
@@ -308,7 +291,7 @@ class Shaker:
         self.homing = False
         self.shaking_now = False
         self.segment_end = -math.inf
-        _set_sleep(sim, True)
+        set_sleep(sim, True)
 
     def tick(self, sim: Simulation) -> None:
         """Hook called before every pouring tick (layers with shake 'during'/'both'):
@@ -316,7 +299,7 @@ class Shaker:
         now = sim.data.time
         eps = 0.5 * sim.opts.timestep
         if (sim.status == PARKED).any():
-            _set_sleep(sim, False)  # a recompile (new layer) restores the spec's flags
+            set_sleep(sim, False)  # a recompile (new layer) restores the spec's flags
             if now >= self.segment_end - eps:
                 self.start_step(sim)
         elif self.shaking_now or self.homing:
@@ -566,12 +549,12 @@ def press(sim: Simulation, lid: Lid, progress=None) -> tuple[LidState, dict]:
         nonlocal worst
         worst = max(worst, _lid_penetration(sim, geom))
 
-    _set_sleep(sim, False)
+    set_sleep(sim, False)
     try:
         out = settle(sim, min_time, max_time, "pressing with the lid", progress, lambda _sim: tick(d.time),
                      record_penetration, lid_still)
     finally:
-        _set_sleep(sim, True)
+        set_sleep(sim, True)
     at_rest, vmax = out.at_rest, out.max_speed
     if not at_rest:
         warnings.warn(f"pressing with the lid: not at rest after {out.time:.2f} s simulated (fastest grain "

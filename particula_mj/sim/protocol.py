@@ -24,7 +24,7 @@ from .assemble import finish_pack, new_pack_scene, provenance
 from .burial import BurialFreezer
 from .cpu import STATIC, Simulation
 from .deposit import Depositor, pile_top
-from .settle import Progress, report, run_until_rest, tick_steps
+from .settle import Progress, report, run_until_rest, set_sleep, tick_steps
 
 
 def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.random.Generator,
@@ -46,9 +46,14 @@ def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.rando
     dt_tick = nstep * opts.timestep
     slow = 0.1 * math.sqrt(gravity * 2 * float(radius[indices].mean()))
     t0 = sim.data.time
-    while not dep.done:
+
+    def tick(s: Simulation) -> None:
+        set_sleep(s, False)  # sleeping costs a pour more than it saves (see settle.set_sleep)
         if on_tick is not None:
-            on_tick(sim)
+            on_tick(s)
+
+    while not dep.done:
+        tick(sim)
         live = sim.live()
         fixed = np.flatnonzero(np.isin(sim.status, STATIC))  # cemented and frozen grains are part of the pile
         ids = np.concatenate([live, fixed])
@@ -68,8 +73,9 @@ def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.rando
                                   f"grains released after {opts.max_layer_time} s simulated: raise "
                                   f"solver.max_layer_time or solver.deposition_rate")
     release_time = sim.data.time - t0
-    diag = run_until_rest(sim, layer.rest_time, opts.max_layer_time, f"layer '{layer.name}'", progress, on_tick,
+    diag = run_until_rest(sim, layer.rest_time, opts.max_layer_time, f"layer '{layer.name}'", progress, tick,
                           after_tick)
+    set_sleep(sim, True)
     diag["release_time"] = release_time
     return diag
 

@@ -14,6 +14,8 @@ import sys
 from dataclasses import dataclass
 from typing import Callable
 
+import mujoco
+
 from ..errors import LayerNotSettled
 from ..plan.presets import SolverOptions
 from .cpu import RELEASED, Simulation
@@ -48,6 +50,31 @@ class Progress:
     def close(self) -> None:
         if self.bar is not None:
             self.bar.close()
+
+
+def set_sleep(sim: Simulation, on: bool) -> None:
+    """Switch MuJoCo's island sleeping on (when the solver options allow it) or off.
+
+    Measured on mujoco 4.0.1: a container asleep with its pack does not move when its
+    servo targets change (the island stays asleep), so shaking runs with sleeping off;
+    switching the flag off wakes every tree, and once it is back on, trees fall asleep
+    again by MuJoCo's own test (a shaken 300-grain pack was asleep 0.1 s after shaking).
+    A recompile (a new layer, a freeze) restores the flag from the spec.
+
+    Pours run with sleeping off (:func:`~.protocol.pour_layer`): when any tree falls asleep,
+    ``mj_advance`` runs the velocity stages and the constraint solver a second time
+    (``mj_sleep`` -> ``mj_forwardSkip``), and while grains land, one tree or another falls
+    asleep (and is woken again) on about half the steps. Measured on a 1000-sphere pour
+    (balanced, one thread): 56 % of steps put a tree to sleep, each such ``mj_advance`` cost
+    20 ms against 0.33 ms, a third of the run; with sleeping off the same pour came to rest
+    after 1.06 s simulated instead of 1.65 s, in 19 CPU s instead of 51.
+    """
+    flag = int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+    m = sim.model
+    if on and sim.opts.sleep:
+        m.opt.enableflags |= flag
+    else:
+        m.opt.enableflags &= ~flag
 
 
 def tick_steps(opts: SolverOptions) -> int:
@@ -158,5 +185,5 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
             "quenched_after": out.quenched_after}
 
 
-__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "Progress", "tick_steps", "report", "Settled", "settle",
+__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "Progress", "set_sleep", "tick_steps", "report", "Settled", "settle",
            "run_until_rest"]
