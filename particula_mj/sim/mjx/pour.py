@@ -6,7 +6,7 @@ only by their seed (the realizations of one spec) become one MJX batch, one worl
 1. host, CPU builder: the population (``plan_population``) and the MuJoCo scene
    (``scene_layout`` / ``new_scene`` / ``add_grains``) of the group's first spec, every grain
    added and marked released (collisions and gravity on, no parking);
-2. host: :func:`~.backend.check_mjx_compatible`, and each world staged with
+2. host: :func:`~.checks.check_mjx_compatible`, and each world staged with
    :func:`~.staging.stage_pour` from its own spec's seed (so a world's pack depends on its
    spec, not on the batch it ran in);
 3. device: :func:`pour_until_rest` steps the batch until every world is at rest (fastest
@@ -15,7 +15,7 @@ only by their seed (the realizations of one spec) become one MJX batch, one worl
    passed (an error, as on the CPU);
 4. host: one CPU ``mj_forward`` per world with the final state gives the contacts (float64),
    and the pack is assembled and checked exactly as the CPU pour's (``assemble_pack`` /
-   ``check_pack``) and summarised with ``batch.summarize``.
+   ``check_pack``) and summarised with ``analysis.summary.summarize``.
 
 What does not batch is refused with a ValueError before anything runs: populations that
 differ in structure between realizations (non-constant size distributions, random shapes),
@@ -31,14 +31,18 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field, replace
-from typing import Any, Sequence
+from typing import TYPE_CHECKING, Any, Sequence
 
 import mujoco
 import numpy as np
 
 from ...errors import LayerNotSettled
-from .backend import IMPLS, MjxBatch, WarpBudget, check_mjx_compatible
+from .backend import MjxBatch, WarpBudget
+from .checks import IMPLS, check_mjx_compatible
 from .staging import ReleaseSchedule, StagedPour, grain_layout, stage_pour
+
+if TYPE_CHECKING:  # host side only: the CPU simulation loads the rest of the package
+    from ..cpu import Simulation
 
 REST_CHUNKS = 2
 """Consecutive chunk ends with every world's fastest grain below the settle speed = at rest."""
@@ -224,7 +228,7 @@ class BatchPlan:
     opts: Any
     layout: Any
     mjspec: mujoco.MjSpec
-    sim: Any
+    sim: "Simulation"
     mjx_model: mujoco.MjModel
     staged: StagedPour
 
@@ -327,7 +331,7 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
         budget: impl='warp' budgets (default :func:`~.backend.warp_budget`).
 
     Returns:
-        One :class:`~.batch.Summary` per spec.
+        One :class:`~particula_mj.analysis.summary.Summary` per spec.
 
     Raises:
         ValueError: a spec that does not batch (the message says why and suggests 'cpu').
@@ -335,7 +339,7 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
     """
     from pathlib import Path
 
-    from ..batch import summarize
+    from ...analysis.summary import summarize
 
     impl = impl or _default_impl()
     if impl not in IMPLS:
