@@ -19,7 +19,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from particula_mj.particula_compat import read_parameters
+from particula_mj.io.particula import read_parameters
 from particula_mj.sim.monitor import pack_interior
 from particula_mj.sim.protocol import build_pack
 

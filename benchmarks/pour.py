@@ -24,17 +24,20 @@ from particula_mj.sim.protocol import build_pack
 
 
 def pour_spec(n: int, shape: str, seed: int, freeze_depth: float | None = None, threads: int | None = None,
-              rate: float | None = None) -> S.PackSpec:
+              rate: float | None = None, friction: float = 0.5, protocol: str = "loose",
+              quench_after: float | None = None) -> S.PackSpec:
     if shape == "sphere":
         grain = S.GrainShape(kind="sphere")
     else:
         grain = S.GrainShape(kind="perlin", amplitude=0.2, unique_shapes=32)
-    group = S.GrainGroup(shape=grain, size=S.SizeDistribution(kind="constant", diameter=0.01), friction=0.5)
+    group = S.GrainGroup(shape=grain, size=S.SizeDistribution(kind="constant", diameter=0.01), friction=friction)
     solver = S.SolverSettings(threads=threads, deposition_rate=rate)
     if freeze_depth is not None:
         solver = S.replace(solver, freeze_depth=freeze_depth)
-    return S.PackSpec(grain_count=n, seed=seed, layers=(S.Layer(groups=(group,), rest_time=0.2),),
-                      container=S.Container(kind="box", size=(1.0, 1.0, 1.0)), solver=solver)
+    if quench_after is not None:
+        solver = S.replace(solver, quench_after=quench_after)
+    return S.PackSpec(grain_count=n, seed=seed, protocol=protocol, layers=(S.Layer(groups=(group,), rest_time=0.2),),
+                      container=S.Container(kind="box", size=(1.0, 1.0, 1.0), friction=friction), solver=solver)
 
 
 def measure(n: int, shape: str, repeats: int, freeze_depth: float | None = None, threads: int | None = None,
