@@ -77,13 +77,9 @@ def test_frozen_grains_keep_their_poses_and_contacts(frozen_run):
     assert diag["frozen"] == len(recorded) > 50 and diag["freeze_events"] >= 1
     ids = np.array(sorted(recorded))
     poses = np.array([recorded[i] for i in ids])
-    # a frozen grain stays where it froze: released at the end, the pack settles for
-    # THAW_SETTLE s under its full weight, which compresses the contacts of grains frozen
-    # under up to ~8 later layers (1.5 d deep here); balanced contacts overlap up to ~0.6 % of
-    # d each, so no frozen grain may move more than 8 x 0.6 % ~ 5 % of its diameter
-    moved = np.linalg.norm(pack.position[ids] - poses[:, :3], axis=1)
-    assert moved.max() < 0.05 * pack.scale[ids].min()
-    assert "thawed" in pack.provenance["layers"][-1]
+    # a frozen grain never moves again: its pose in the output is the one it froze with
+    np.testing.assert_array_equal(pack.position[ids], poses[:, :3])
+    np.testing.assert_array_equal(pack.quaternion[ids], poses[:, 3:])
     # frozen grains are ordinary grains of the output: live again, not cemented
     assert pack.active.all() and not pack.cemented.any()
     # their contacts are there, among themselves too, and every grain is supported

@@ -201,14 +201,13 @@ class Simulation:
         self.status[indices] = FROZEN
         self.rebuild()
 
-    def thaw(self) -> int:
-        """Release every frozen grain at its frozen pose, at rest; returns how many (0: none
-        was frozen, nothing done)."""
+    def thaw(self) -> None:
+        """Release every frozen grain at its frozen pose, at rest (nothing to do when none is
+        frozen)."""
         frozen = np.flatnonzero(self.status == FROZEN)
         if len(frozen):
             self.status[frozen] = RELEASED
             self.rebuild()
-        return len(frozen)
 
     def add_layer(self, indices: np.ndarray) -> None:
         """Add grains (parked) to the scene and recompile."""

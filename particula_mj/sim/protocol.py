@@ -27,19 +27,6 @@ from .deposit import Depositor, pile_top
 from .settle import Progress, report, run_until_rest, set_sleep, tick_steps
 
 
-THAW_SETTLE = 0.1
-"""Simulated s a loose pack settles with every grain live once its frozen grains are
-released: a frozen grain does not feel the weight of the grains poured on it later, and its
-soft contacts are compressed by that load (more of them touch) only once it is live again.
-Measured on 1000-sphere pours without this: coordination 0.08-0.14 lower than without
-freezing, porosity the same."""
-
-
-def set_sleep_off(sim: Simulation) -> None:
-    """Tick hook: MuJoCo's sleeping off (a pour's ticks, see :func:`.settle.set_sleep`)."""
-    set_sleep(sim, False)
-
-
 def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.random.Generator,
                gravity: float, progress: Progress | None, on_tick=None, after_tick=None) -> dict:
     """Release a layer's grains and let them settle.
@@ -61,7 +48,7 @@ def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.rando
     t0 = sim.data.time
 
     def tick(s: Simulation) -> None:
-        set_sleep_off(s)  # sleeping costs a pour more than it saves (see settle.set_sleep)
+        set_sleep(s, False)  # sleeping costs a pour more than it saves (see settle.set_sleep)
         if on_tick is not None:
             on_tick(s)
 
@@ -142,11 +129,7 @@ def build_pack(spec: PackSpec, progress: bool = False) -> Pack:
             wall[f"layer{k}"] = diag["wall_time"]
         lid_state = None
         t = time.perf_counter()
-        # shaking and pressing move the whole pack; the output's contacts need every grain
-        if sim.thaw() and spec.protocol == "loose":
-            layers.append({"thawed": run_until_rest(sim, THAW_SETTLE, opts.max_layer_time, "settling the thawed grains",
-                                                     bar, set_sleep_off)})
-            set_sleep(sim, True)
+        sim.thaw()  # shaking and pressing move the whole pack; the output's contacts need every grain
         wall["thaw"] = time.perf_counter() - t
         if spec.protocol in ("dense", "compacted"):
             t = time.perf_counter()
