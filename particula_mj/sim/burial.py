@@ -18,6 +18,12 @@ height among its cell and the 8 around it (an empty cell counts as the floor, so
 to a hole or a bare floor is never deep). Each freeze recompiles the scene
 (:meth:`.cpu.Simulation.rebuild`), so grains are frozen in batches: at least
 :data:`MIN_BATCH` grains and :data:`MIN_SHARE` of the live ones.
+
+**What it changes** (benchmarks/freezing.py, RESULTS.md): interior porosity agrees with
+freezing off within 0.001-0.005 per seed (1000 spheres, 500 Perlin grains); the
+coordination of 1000-sphere pours came out 0.07-0.14 lower in every seed (a frozen grain
+stops creeping into contact with its neighbours; a 0.1 s settle of the thawed pack did not
+bring it back), within the 95 % intervals only just.
 """
 
 from __future__ import annotations
