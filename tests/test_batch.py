@@ -68,3 +68,14 @@ def test_errors_of_pool_workers_survive_pickling():
     f = pickle.loads(pickle.dumps(ContainerFull(0.12, 0.1)))
     assert "0.12 m" in str(f) and (f.pile_top, f.ceiling) == (0.12, 0.1)
 
+
+
+def test_worker_processes_share_the_cores_between_their_thread_pools():
+    from particula_mj.plan.presets import available_cores
+    from particula_mj.sim.batch import _share_cores
+
+    spec = S.PackSpec()
+    assert _share_cores(spec, 2).solver.threads == max(1, available_cores() // 2)
+    assert _share_cores(spec, 10 * available_cores()).solver.threads == 1
+    pinned = S.PackSpec(solver=S.SolverSettings(threads=3))
+    assert _share_cores(pinned, 2).solver.threads == 3

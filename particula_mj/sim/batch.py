@@ -91,7 +91,8 @@ def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | No
         from dask.distributed import Client, LocalCluster
 
         cluster = None
-        if scheduler is None:
+        if scheduler is None:  # a local cluster: its worker processes share this machine's cores
+            specs = [_share_cores(s, min(workers, len(specs))) for s in specs]
             cluster = LocalCluster(n_workers=min(workers, len(specs)), threads_per_worker=1, processes=True,
                                    dashboard_address=None)
         client = Client(scheduler or cluster)
