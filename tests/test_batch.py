@@ -70,6 +70,17 @@ def test_errors_of_pool_workers_survive_pickling():
 
 
 
+def test_worker_processes_share_the_cores_between_their_thread_pools():
+    from particula_mj.plan.presets import available_cores
+    from particula_mj.sim.batch import _share_cores
+
+    spec = S.PackSpec()
+    assert _share_cores(spec, 2).solver.threads == max(1, available_cores() // 2)
+    assert _share_cores(spec, 10 * available_cores()).solver.threads == 1
+    pinned = S.PackSpec(solver=S.SolverSettings(threads=3))
+    assert _share_cores(pinned, 2).solver.threads == 3
+
+
 def test_sweep_table_to_dataframe_with_numeric_values():
     raw = {"porosity_bulk": np.array([[0.40, 0.42, 0.44], [0.30, 0.31, np.nan]])}
     table = SweepTable("layers.0.groups.0.friction", (0.1, 0.5), raw, np.array([[7, 8, 9], [7, 8, 9]]))

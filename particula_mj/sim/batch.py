@@ -22,7 +22,7 @@ import math
 import os
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -114,7 +114,9 @@ def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | No
             import multiprocessing as mp
             from concurrent.futures import ProcessPoolExecutor, as_completed
 
-            with ProcessPoolExecutor(max_workers=min(workers, len(specs)), mp_context=mp.get_context("spawn")) as ex:
+            pool = min(workers, len(specs))
+            specs = [_share_cores(s, pool) for s in specs]
+            with ProcessPoolExecutor(max_workers=pool, mp_context=mp.get_context("spawn")) as ex:
                 futures = [ex.submit(build_one, s, out_dir, wall_band) for s in specs]
                 try:
                     return _gather_in_order(futures, as_completed, bar)
@@ -125,7 +127,8 @@ def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | No
             from dask.distributed import Client, LocalCluster, as_completed
 
             cluster = None
-            if scheduler is None:
+            if scheduler is None:  # a local cluster: its worker processes share this machine's cores
+                specs = [_share_cores(s, min(workers, len(specs))) for s in specs]
                 cluster = LocalCluster(n_workers=min(workers, len(specs)), threads_per_worker=1, processes=True,
                                        dashboard_address=None)
             client = Client(scheduler or cluster)
@@ -142,6 +145,16 @@ def run_specs(specs: Sequence[PackSpec], backend: str = "cpu", workers: int | No
     from .mjx.pour import run_specs_mjx  # noqa: PLC0415  (GPU path, optional)
 
     return run_specs_mjx(specs, out_dir=out_dir, wall_band=wall_band)
+
+
+def _share_cores(spec: PackSpec, processes: int) -> PackSpec:
+    """A spec whose MuJoCo thread count (None: every core) is its share of the cores among
+    ``processes`` worker processes (thread pools give bit-identical packs at any count)."""
+    if spec.solver.threads is not None:
+        return spec
+    from ..plan.presets import available_cores
+
+    return replace(spec, solver=replace(spec.solver, threads=max(1, available_cores() // processes)))
 
 
 def realizations(spec: PackSpec, n: int, backend: str = "cpu", **kwargs) -> list[Summary]:

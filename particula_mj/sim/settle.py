@@ -15,6 +15,8 @@ import sys
 from dataclasses import dataclass
 from typing import Callable
 
+import mujoco
+
 from ..errors import LayerNotSettled
 from ..plan.presets import SolverOptions
 from .cpu import RELEASED, Simulation
@@ -83,6 +85,31 @@ class Progress:
             self.bar.close()
 
 
+def set_sleep(sim: Simulation, on: bool) -> None:
+    """Switch MuJoCo's island sleeping on (when the solver options allow it) or off.
+
+    Measured on mujoco 4.0.1: a container asleep with its pack does not move when its
+    servo targets change (the island stays asleep), so shaking runs with sleeping off;
+    switching the flag off wakes every tree, and once it is back on, trees fall asleep
+    again by MuJoCo's own test (a shaken 300-grain pack was asleep 0.1 s after shaking).
+    A recompile (a new layer, a freeze) restores the flag from the spec.
+
+    Pours run with sleeping off (:func:`~.protocol.pour_layer`): when any tree falls asleep,
+    ``mj_advance`` runs the velocity stages and the constraint solver a second time
+    (``mj_sleep`` -> ``mj_forwardSkip``), and while grains land, one tree or another falls
+    asleep (and is woken again) on about half the steps. Measured on a 1000-sphere pour
+    (balanced, one thread): 56 % of steps put a tree to sleep, each such ``mj_advance`` cost
+    20 ms against 0.33 ms, a third of the run; with sleeping off the same pour came to rest
+    after 1.06 s simulated instead of 1.65 s, in 19 CPU s instead of 51.
+    """
+    flag = int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+    m = sim.model
+    if on and sim.opts.sleep:
+        m.opt.enableflags |= flag
+    else:
+        m.opt.enableflags &= ~flag
+
+
 def tick_steps(opts: SolverOptions) -> int:
     """Timesteps in one tick (at least one)."""
     return max(1, int(round(TICK_SECONDS / opts.timestep)))
@@ -102,18 +129,26 @@ class Settled:
         at_rest: the rest test passed (False: ``max_time`` ran out).
         time: simulated seconds spent.
         max_speed: fastest live grain at the last tick, m/s.
+        quenched_after: simulated s after which the grains' motion was damped (None: never).
     """
 
     at_rest: bool
     time: float
     max_speed: float
+    quenched_after: float | None = None
 
 
 def settle(sim: Simulation, min_time: float, max_time: float, label: str, progress: Progress | None = None,
            on_tick: Callable[[Simulation], None] | None = None,
            after_tick: Callable[[Simulation], None] | None = None,
-           still: Callable[[], bool] | None = None) -> Settled:
+           still: Callable[[], bool] | None = None, quench_after: float = math.inf) -> Settled:
     """Step in ticks until at rest (see the module docstring) or ``max_time`` s have passed.
+
+    After ``quench_after`` s without rest, every live grain's motion is damped with the time
+    constant ``solver`` quench_tau until the loop ends (:meth:`.cpu.Simulation.set_damping`):
+    frictionless grains slide on flat floors and rattle in their cages with nothing but
+    contact damping to stop them, so their speeds may never all fall below the settle speed.
+    Damping makes no force at rest, so it does not move the state a pack rests in.
 
     Args:
         sim: the simulation.
@@ -124,14 +159,26 @@ def settle(sim: Simulation, min_time: float, max_time: float, label: str, progre
         on_tick: callable(sim) run before each tick (shaking, lid control...).
         after_tick: callable(sim) run after each tick, before the rest test.
         still: extra rest condition, checked with the speeds at each tick end.
+        quench_after: simulated s before the motion is damped (inf: never).
 
     Returns:
-        Whether it came to rest, the time spent and the last fastest speed.
+        Whether it came to rest, the time spent, the last fastest speed, when damping began.
     """
+    try:
+        return _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, still, quench_after)
+    finally:
+        sim.set_damping(None)
+
+
+def _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, still, quench_after) -> Settled:
     nstep = tick_steps(sim.opts)
     t0 = sim.data.time
     calm = 0
+    quenched = None
     while True:
+        if quenched is None and sim.data.time - t0 >= quench_after:
+            quenched = sim.data.time - t0
+            sim.set_damping(sim.opts.quench_tau)
         if on_tick is not None:
             on_tick(sim)
         sim.step(nstep)
@@ -144,29 +191,33 @@ def settle(sim: Simulation, min_time: float, max_time: float, label: str, progre
         if progress is not None:
             progress.settling(label, vmax, sim.opts.settle_speed, sim.data.time)
         if calm >= SETTLE_CHECKS and elapsed >= min_time:
-            return Settled(True, elapsed, vmax)
+            return Settled(True, elapsed, vmax, quenched)
         if elapsed > max_time:
-            return Settled(False, elapsed, vmax)
+            return Settled(False, elapsed, vmax, quenched)
 
 
 def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str,
-                   progress: Progress | None = None, on_tick=None) -> dict:
-    """:func:`settle`, and a layer that does not come to rest is an error.
+                   progress: Progress | None = None, on_tick=None, after_tick=None) -> dict:
+    """:func:`settle` (quenched after ``solver.quench_after`` s), and a layer that does not
+    come to rest is an error.
 
     Returns:
-        diagnostics: simulated time, final max speed, kinetic energy.
+        diagnostics: simulated time, final max speed, kinetic energy, and when the motion
+        was damped (``quenched_after``, s; None: never).
 
     Raises:
         LayerNotSettled: after ``max_time`` simulated seconds.
     """
-    out = settle(sim, min_time, max_time, label, progress, on_tick)
+    out = settle(sim, min_time, max_time, label, progress, on_tick, after_tick, quench_after=sim.opts.quench_after)
     if not out.at_rest:
+        damped = f", damped from {out.quenched_after:.2f} s" if out.quenched_after is not None else ""
         raise LayerNotSettled(
             f"{label}: not at rest after {out.time:.2f} s simulated (fastest grain {out.max_speed:.3g} m/s, settle "
-            f"speed {sim.opts.settle_speed:.3g} m/s): raise solver.max_layer_time, or use preset 'accurate' / a "
-            f"smaller solver.timestep if grains keep jittering")
-    return {"time": out.time, "max_speed": out.max_speed, "kinetic_energy": sim.kinetic_energy()}
+            f"speed {sim.opts.settle_speed:.3g} m/s{damped}): raise solver.max_layer_time, or use preset 'accurate' / "
+            f"a smaller solver.timestep if grains keep jittering")
+    return {"time": out.time, "max_speed": out.max_speed, "kinetic_energy": sim.kinetic_energy(),
+            "quenched_after": out.quenched_after}
 
 
-__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "Progress", "tick_steps", "report", "Settled", "settle",
+__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "Progress", "set_sleep", "tick_steps", "report", "Settled", "settle",
            "run_until_rest"]
