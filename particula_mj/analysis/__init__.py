@@ -14,12 +14,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .contacts import (DEFAULT_EXCLUDE_BAND, coordination, fabric_tensor, force_statistics, geometric_contacts,
-                       interior_grains)
+from .contacts import (DEFAULT_EXCLUDE_BAND, coordination, fabric_tensor, force_balance, force_statistics,
+                       geometric_contacts, interior_grains)
 from .porosity import (DEFAULT_MAX_BYTES, DEFAULT_OFFSETS, DEFAULT_VOXELS_PER_DIAMETER, DEFAULT_WALL_BAND,
                        PorosityResult, Region, container_region, interior_region, mean_diameter, mesh_porosity,
                        porosity_report, top_surface, voxel_porosity)
-from .stats import shape_statistics
+from .raster import container_excursion
+from .stats import mean_confidence_interval, shape_statistics
 from .synthetic import LATTICES, lattice_pack, random_sphere_pack, sphere_pack
 
 
@@ -118,7 +119,8 @@ def analyze_file(path: str | Path, store: bool = False, **kwargs) -> dict:
 __all__ = [
     "analyze", "analyze_file", "Region", "PorosityResult", "mean_diameter", "top_surface", "container_region",
     "interior_region", "mesh_porosity", "voxel_porosity", "porosity_report", "geometric_contacts", "coordination",
-    "interior_grains", "force_statistics", "fabric_tensor", "shape_statistics", "lattice_pack",
+    "interior_grains", "force_statistics", "force_balance", "fabric_tensor", "shape_statistics",
+    "mean_confidence_interval", "container_excursion", "lattice_pack",
     "random_sphere_pack", "sphere_pack", "LATTICES", "DEFAULT_WALL_BAND", "DEFAULT_VOXELS_PER_DIAMETER",
     "DEFAULT_OFFSETS", "DEFAULT_EXCLUDE_BAND", "DEFAULT_MAX_BYTES",
 ]

@@ -372,6 +372,43 @@ def force_statistics(pack, contacts: Contacts | None = None, bins: int = 30, f_m
     }
 
 
+def force_balance(pack, gravity: float | None = None) -> dict:
+    """Static equilibrium of each grain from the recorded contact forces (a test of rest that
+    does not use the speeds the simulation stopped on).
+
+    A grain at rest carries its weight on its contacts: the normal forces plus gravity sum to
+    zero, up to what friction can carry. The tangential forces are recorded as magnitudes only,
+    so for frictional grains the check is the necessary condition |residual| <= sum of them.
+
+    Args:
+        pack: the pack (its ``contacts`` with normal and tangential forces).
+        gravity: m/s^2 (default the spec's).
+
+    Returns:
+        dict of (n,) arrays over the pack's grains (NaN for cemented and inactive grains):
+        'residual' |sum of normal forces + weight| / weight, 'friction' sum of tangential force
+        magnitudes / weight, 'excess' residual - friction (<= 0 where friction can balance it).
+    """
+    g = float(pack.spec.gravity if gravity is None else gravity)
+    c = pack.contacts
+    n = pack.n
+    force = np.zeros((n, 3))
+    friction = np.zeros(n)
+    fn = np.asarray(c.normals, float) * np.asarray(c.normal_force, float)[:, None]
+    for col, sign in ((1, 1.0), (0, -1.0)):  # normals point from pairs[:, 0] to pairs[:, 1]
+        ids = np.asarray(c.pairs[:, col], int)
+        ok = ids >= 0
+        np.add.at(force, ids[ok], sign * fn[ok])
+        np.add.at(friction, ids[ok], np.asarray(c.tangential_force, float)[ok])
+    weight = np.asarray(pack.mass, float) * g
+    force[:, 2] -= weight
+    skip = ~np.asarray(pack.active, bool) | np.asarray(pack.cemented, bool)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        residual = np.where(skip, np.nan, np.linalg.norm(force, axis=1) / weight)
+        carried = np.where(skip, np.nan, friction / weight)
+    return {"residual": residual, "friction": carried, "excess": residual - carried}
+
+
 def fabric_tensor(pack, contacts: Contacts | None = None, grains: np.ndarray | None = None,
                   weight: str = "none") -> dict:
     """Fabric tensor F = <n (x) n> over grain-grain contacts (Oda 1982).
@@ -425,4 +462,4 @@ def fabric_tensor(pack, contacts: Contacts | None = None, grains: np.ndarray | N
 
 
 __all__ = ["DEFAULT_EXCLUDE_BAND", "RATTLER_THRESHOLD", "geometric_contacts", "interior_grains",
-           "coordination", "force_statistics", "fabric_tensor"]
+           "coordination", "force_statistics", "force_balance", "fabric_tensor"]

@@ -46,6 +46,7 @@ import numpy as np
 from scipy.spatial import ConvexHull, cKDTree
 
 from .raster import Grid, PackSolids, check_memory, pack_solids, rasterize
+from .stats import t_half_width
 
 DEFAULT_WALL_BAND = 4.0
 """Wall band excluded from the interior, in mean diameters (wall effect decays in ~4-5 d)."""
@@ -465,12 +466,6 @@ def mesh_porosity(pack, region: Region, solids: PackSolids | None = None) -> Por
 
 # -- voxel estimates ---------------------------------------------------------------------------
 
-def _t95(k: int) -> float:
-    from scipy.stats import t
-
-    return float(t.ppf(0.975, k - 1)) if k >= 2 else math.nan
-
-
 class _Counter:
     """Counts of solid voxels and voxels inside regions on one grid."""
 
@@ -557,7 +552,7 @@ def voxel_porosity(pack, regions, voxels_per_diameter: float = DEFAULT_VOXELS_PE
     out = []
     for reg, smp in zip(regs, samples):
         phi = np.array([1 - s / t for s, t in smp])
-        unc = _t95(len(phi)) * phi.std(ddof=1) / math.sqrt(len(phi)) if len(phi) > 1 else math.nan
+        unc = t_half_width(float(phi.std(ddof=1)), len(phi)) if len(phi) > 1 else math.nan
         mean = float(phi.mean())
         out.append(PorosityResult(mean, float(unc), (1 - mean) * reg.volume, reg.volume, "voxel",
                                   reg.to_dict(), h, float(voxels_per_diameter), tuple(float(p) for p in phi)))
@@ -654,7 +649,7 @@ def porosity_report(pack, wall_band: float = DEFAULT_WALL_BAND,
 
     def voxel_result(j, reg):
         phi = np.array([1 - s / t for s, t in counts[j]])
-        unc = _t95(len(phi)) * phi.std(ddof=1) / math.sqrt(len(phi)) if len(phi) > 1 else math.nan
+        unc = t_half_width(float(phi.std(ddof=1)), len(phi)) if len(phi) > 1 else math.nan
         return PorosityResult(float(phi.mean()), float(unc), float((1 - phi.mean()) * reg.volume), reg.volume,
                               "voxel", reg.to_dict(), h, float(voxels_per_diameter),
                               tuple(float(p) for p in phi)).to_dict()

@@ -211,6 +211,67 @@ def pack_solids(pack, include_inactive: bool = False) -> PackSolids:
     return PackSolids(index, shapes, sid, scale, pos, rot, lower, upper, rxy, radius, volume)
 
 
+def reach(solids: PackSolids, directions: np.ndarray) -> np.ndarray:
+    """Support function of every solid: the largest ``x . u`` over the solid's points, for each
+    unit direction ``u``.
+
+    Args:
+        solids: the pack's solids.
+        directions: (k, 3) unit vectors.
+
+    Returns:
+        (n, k) float, m (exact for spheres, ellipsoids, boxes, cylinders and hulls).
+    """
+    u = np.asarray(directions, float).reshape(-1, 3)
+    out = solids.position @ u.T
+    for k, s in enumerate(solids.shapes):
+        rows = np.flatnonzero(solids.shape_id == k)
+        if not len(rows):
+            continue
+        sc, R = solids.scale[rows], solids.rotation[rows]
+        local = np.einsum("nji,kj->nki", R, u)  # directions in each grain's frame, (r, k, 3)
+        if s.kind == "sphere":
+            h = np.full((len(rows), len(u)), s.size[0])
+        elif s.kind == "ellipsoid":
+            h = np.linalg.norm(local * np.asarray(s.size[:3]), axis=-1)
+        elif s.kind == "box":
+            h = (np.abs(local) * np.asarray(s.size[:3])).sum(-1)
+        elif s.kind == "cylinder":
+            uz = np.abs(local[..., 2])
+            h = uz * s.size[1] + s.size[0] * np.sqrt(np.clip(1 - uz * uz, 0, None))
+        else:
+            h = np.einsum("nki,vi->nkv", local, s.support).max(axis=-1)
+        out[rows] += sc[:, None] * h
+    return out
+
+
+def container_excursion(pack, solids: PackSolids | None = None) -> np.ndarray:
+    """How far each active grain's collided solid reaches through the container as simulated:
+    past a side wall's inner face or below the floor (z = 0).
+
+    The side walls are those MuJoCo collides: a box's four faces, or a cylinder's
+    ``CYLINDER_SEGMENTS`` flat segments whose inscribed circle is the nominal wall (a grain
+    may sit beyond that circle in the segments' corners without touching anything).
+
+    Returns:
+        (n_active,) float, m: the largest excursion of each grain (negative: clear of every
+        wall and the floor by that much).
+    """
+    sol = pack_solids(pack) if solids is None else solids
+    c = pack.container
+    if c.kind == "cylinder":
+        from ..scene.builder import CYLINDER_SEGMENTS
+
+        a = 2 * np.pi * np.arange(CYLINDER_SEGMENTS) / CYLINDER_SEGMENTS
+        walls = np.stack([np.cos(a), np.sin(a), np.zeros_like(a)], axis=1)
+        faces = np.full(len(a), c.size[0] / 2)
+    else:
+        walls = np.array([[1.0, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]])
+        faces = np.array([c.size[0], c.size[0], c.size[1], c.size[1]]) / 2
+    dirs = np.vstack([walls, [[0.0, 0.0, -1.0]]])
+    return (reach(sol, dirs) - np.append(faces, 0.0)).max(axis=1)
+
+
 @dataclass(frozen=True)
 class Grid:
     """A regular grid of cubic voxels.
@@ -420,5 +481,5 @@ def solid_grid(solids: PackSolids, grid: Grid) -> np.ndarray:
     return out
 
 
-__all__ = ["ShapeSolid", "shape_solid", "PackSolids", "pack_solids", "Grid", "check_memory",
-           "column_intervals", "inside_points", "rasterize", "solid_grid"]
+__all__ = ["ShapeSolid", "shape_solid", "PackSolids", "pack_solids", "reach", "container_excursion", "Grid",
+           "check_memory", "column_intervals", "inside_points", "rasterize", "solid_grid"]

@@ -1,4 +1,4 @@
-"""Shape and size statistics of a pack, per grain group.
+"""Shape and size statistics of a pack, per grain group; confidence intervals of means.
 
 Sizes are volume-equivalent diameters (``pack.equivalent_diameter``) and target diameters
 (``pack.scale``). Percentiles d10 / d50 / d90 are given by number and by volume (mass, for
@@ -12,8 +12,43 @@ sphere).
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
+
+
+class Interval(NamedTuple):
+    """Mean of a sample with its confidence half-width (``mean +- half_width``)."""
+
+    mean: float
+    half_width: float
+    std: float
+    """Sample standard deviation (ddof 1)."""
+    n: int
+    """Finite values used."""
+
+
+def t_half_width(std: float, n: int, level: float = 0.95) -> float:
+    """Half-width of the two-sided Student-t confidence interval of a mean: ``t(1 - (1 - level)/2,
+    n - 1) * std / sqrt(n)`` (NaN for n < 2)."""
+    from scipy.stats import t
+
+    if n < 2 or not math.isfinite(std):
+        return math.nan
+    return float(t.ppf(0.5 + level / 2, n - 1) * std / math.sqrt(n))
+
+
+def mean_confidence_interval(values, level: float = 0.95) -> Interval:
+    """Mean of the finite ``values`` (n,) and its Student-t confidence half-width at ``level``
+    (independent samples of a normal distribution: the interval covers the true mean with
+    probability ``level``; tested by coverage in tests/test_validation.py)."""
+    x = np.asarray(values, float).ravel()
+    x = x[np.isfinite(x)]
+    n = len(x)
+    if n == 0:
+        return Interval(math.nan, math.nan, math.nan, 0)
+    std = float(x.std(ddof=1)) if n > 1 else math.nan
+    return Interval(float(x.mean()), t_half_width(std, n, level), std, n)
 
 
 def weighted_percentiles(values, q=(10, 50, 90), weights=None) -> list[float]:
@@ -106,4 +141,4 @@ def shape_statistics(pack, include_inactive: bool = False) -> list[dict]:
     return out
 
 
-__all__ = ["weighted_percentiles", "shape_statistics"]
+__all__ = ["Interval", "t_half_width", "mean_confidence_interval", "weighted_percentiles", "shape_statistics"]

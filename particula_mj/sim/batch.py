@@ -174,7 +174,7 @@ class SweepTable:
 
     def stats(self, metric: str) -> dict[str, np.ndarray]:
         """Per value: mean, std (ddof 1), 95% confidence half-width (Student t), n (finite)."""
-        from scipy.stats import t
+        from ..analysis.stats import t_half_width
 
         x = self.raw[metric]
         n = np.isfinite(x).sum(axis=1)
@@ -182,7 +182,7 @@ class SweepTable:
             mean = np.nanmean(np.where(n[:, None] > 0, x, 0.0), axis=1)
             mean[n == 0] = np.nan
             std = np.array([np.nanstd(row, ddof=1) if k > 1 else np.nan for row, k in zip(x, n)])
-            half = np.array([t.ppf(0.975, k - 1) * s / math.sqrt(k) if k > 1 else np.nan for s, k in zip(std, n)])
+            half = np.array([t_half_width(s, int(k)) for s, k in zip(std, n)])
         return {"mean": mean, "std": std, "ci95": half, "n": n}
 
     def to_rows(self) -> list[dict]:
