@@ -67,9 +67,12 @@ class Size:
 
 SIZES = {
     "ci": Size(grains=400, realizations=2, band=2.0, shape_factor=0.75),
-    "small": Size(grains=1000, realizations=3, band=2.0, shape_factor=0.5),
+    "small": Size(grains=1000, realizations=5, band=2.0, shape_factor=0.5),
     "full": Size(grains=2000, realizations=16, band=3.0, shape_factor=0.5),
 }
+MAX_LAYER_TIME = 20.0
+"""Simulated seconds a layer (pour, or settling after shaking) gets to come to rest (the
+package's default is 60): a pack that needs more is recorded as 'did not rest'."""
 
 
 @dataclass(frozen=True)
@@ -100,7 +103,7 @@ class Case:
 
 
 def _spec(n, shape=None, size=None, friction=0.0, protocol="dense", shaking=None, restitution=0.1,
-          max_layer_time=60.0) -> pmj.PackSpec:
+          max_layer_time=MAX_LAYER_TIME) -> pmj.PackSpec:
     group = pmj.GrainGroup(shape=shape or pmj.GrainShape(kind="sphere"),
                            size=size or pmj.SizeDistribution(kind="constant", diameter=D),
                            friction=friction, restitution=restitution)
@@ -115,14 +118,14 @@ SOFT = ("MuJoCo's soft contacts let grains overlap (~0.2-0.4 % of d per contact)
         "also order into layers, which raises the solid fraction above random close packing")
 DENSE = "friction 0 (grains and walls), restitution 0.1, poured then shaken (amplitude 0.005 x width, 20 Hz) to a plateau"
 
-RCP = Reference(0.634, 0.640, "random close packing of equal hard spheres 0.634-0.640 (Song, Wang & Makse 2008 "
+RCP = Reference(0.634, 0.645, "random close packing of equal hard spheres 0.634-0.645 (Scott & Kilgour 1969; Song, Wang & Makse 2008 "
                 "Nature 453, 629; Baule & Makse 2014 Soft Matter 10, 4423; porosity ~0.36)")
 
 
 def _friction_case(mu: float) -> Case:
     if mu == 0.0:
-        ref = Reference(0.634, 0.640, "frictionless limit of random loose packing = random close packing, "
-                        "0.634-0.640 (Silbert 2010 Soft Matter 6, 2918; Song et al. 2008)")
+        ref = Reference(0.634, 0.645, "frictionless limit of random loose packing = random close packing, "
+                        "0.634-0.645 (Silbert 2010 Soft Matter 6, 2918; Song et al. 2008)")
     elif 0.3 <= mu <= 0.6:
         ref = Reference(0.58, 0.62, "poured frictional spheres (mu ~0.3-0.6) 0.58-0.62 (Jerkins et al. 2008 PRL 101, "
                         "018301; Farrell, Martini & Menon 2010 Soft Matter 6, 2925)")
@@ -361,6 +364,26 @@ def format_table(summary: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def _published(s: dict) -> str:
+    if s["low"] is None and s["high"] is None:
+        return "trend"
+    if s["high"] is None:
+        return f">= {s['low']:.3f}"
+    return f"{s['low']:.3f}-{s['high']:.3f}"
+
+
+def format_markdown(summary: list[dict]) -> str:
+    """The table as docs/validation.md has it (conditions and sources are in its text)."""
+    lines = ["| case | N | packs (at rest) | D/d | interior solid fraction +- 95 % CI | published | CPU s | verdict |",
+             "|---|---:|---:|---:|---|---|---:|---|"]
+    for s in summary:
+        val = "n/a" if not math.isfinite(s["mean"]) else f"{s['mean']:.4f} +- {s['ci95']:.4f}"
+        verdict = s["verdict"].split(":")[0]
+        lines.append(f"| {s['case']} | {s['n_grains']} | {s['realizations']} ({s['ok']}) | {s['width_over_d']:.1f} | "
+                     f"{val} | {_published(s)} | {s['cpu_s']:.0f} | {verdict} |")
+    return "\n".join(lines)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--size", choices=sorted(SIZES), default="small")
@@ -371,6 +394,7 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, default=None, help="JSONL file (default benchmarks/validation_<size>.jsonl)")
     ap.add_argument("--table-only", action="store_true", help="print the table from the JSONL, build nothing")
     ap.add_argument("--json", type=Path, default=None, help="also write the summary as JSON")
+    ap.add_argument("--markdown", action="store_true", help="print the table as Markdown (docs/validation.md)")
     a = ap.parse_args(argv)
     size = SIZES[a.size]
     cases = a.cases or list(CASES)
@@ -387,7 +411,7 @@ def main(argv=None) -> int:
     band = size.band if a.band is None else a.band
     summary = [s for s in summarize(load(path), a.size, band) if s["case"] in cases]
     print(f"\nsize {a.size}: interior band {band:g} mean diameters; {platform.node()} ({os.cpu_count()} cores)")
-    print(format_table(summary))
+    print(format_markdown(summary) if a.markdown else format_table(summary))
     for line in trends(summary):
         print(line)
     if a.json:

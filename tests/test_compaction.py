@@ -21,11 +21,12 @@ from particula_mj.pack import ContainerGeometry
 from particula_mj.scene import builder
 from particula_mj.sim import compaction
 from particula_mj.sim.cpu import Simulation
-from particula_mj.sim.deposit import inside_container
 from particula_mj.sim.monitor import interior_solid_fraction, pack_interior
 from particula_mj.sim.population import plan_population
 from particula_mj.sim.presets import resolve_solver
 from particula_mj.sim.protocol import build_pack, new_pack_scene, pour_layer
+
+from checks import assert_balanced, assert_contained
 
 N = 700
 BOX = S.Container(size=(1.0, 1.0, 1.5))
@@ -101,30 +102,32 @@ def test_dense_is_denser_than_loose_for_the_same_seed_and_grains(loose, dense):
 
 
 def test_frictional_loose_pour_is_in_the_poured_range(loose):
-    """REFERENCE.md: poured frictional spheres, porosity ~0.38-0.42. The interior here holds
-    ~200 grains; seed-to-seed scatter of its porosity measured at 0.006 (3 seeds), so the lower
-    bound is widened by 0.01."""
+    """Poured frictional spheres (friction 0.5): porosity 0.38-0.42 (many DEM studies and
+    experiments; docs/validation.md), the published range as it is. The interior here holds
+    ~200 grains; its seed-to-seed scatter was measured at 0.006 (3 seeds), which this one-seed
+    test does not widen the range for: benchmarks/validation.py gives the mean with its CI."""
     porosity = pack_interior(loose).porosity
-    assert 0.37 <= porosity <= 0.42
+    print(f"loose frictional interior porosity {porosity:.4f}")
+    assert 0.38 <= porosity <= 0.42
 
 
 def test_frictionless_dense_is_near_random_close_packing(frictionless_dense):
-    """REFERENCE.md: random close packing, porosity 0.355-0.366 (hard spheres). Two known
-    biases push ours lower, and the window is widened by them: MuJoCo's soft contacts let
-    spheres overlap (mean overlap asserted below 0.6 % of d, which compresses the pack by
-    ~3 x overlap / d, up to ~0.012 in porosity), and frictionless spheres settling on a flat
-    floor order mildly into layers (global bond order Q6 = 0.11 against 0.05 for the
-    frictional pour; up to ~0.02 in porosity); plus ~0.005 of small-N scatter. Hence
-    [0.32, 0.38]. Measured 0.350 (mean overlap 0.24 % of d) with the 'balanced' preset of
-    solimp (0.95, 0.99); 0.336 (overlap 0.42 %) with the earlier (0.9, 0.95)."""
+    """Random close packing of equal hard spheres: solid fraction 0.634-0.645, porosity
+    0.355-0.366 (Scott & Kilgour 1969; Song, Wang & Makse 2008; docs/validation.md), the
+    published range as it is. Two known biases push ours lower (docs/validation.md):
+    MuJoCo's soft contacts let spheres overlap (mean overlap asserted below 0.6 % of d, which
+    compresses the pack by ~3 x overlap / d), and frictionless spheres settling on a flat
+    floor order mildly into layers. Measured 0.350 (mean overlap 0.24 % of d) with the
+    'balanced' preset; where it is outside the range this test fails (it is not widened)."""
     p = frictionless_dense
     c = p.contacts.between_grains()
     assert -c.distance.mean() < 0.006 * p.scale.min()
+    assert_balanced(p)
     porosity = pack_interior(p).porosity
     print(f"frictionless dense porosity {porosity:.4f}, mean overlap {-c.distance.mean() / p.scale.min():.4f} d")
-    assert 0.32 <= porosity <= 0.38
     diag = shake_diag(p)
     assert diag["reason"] == "plateau"  # frictionless spheres are dense already: no rise
+    assert 0.355 <= porosity <= 0.366
 
 
 def test_no_grain_leaves_the_container_while_shaking(dense, frictionless_dense):
@@ -135,8 +138,7 @@ def test_no_grain_leaves_the_container_while_shaking(dense, frictionless_dense):
         # the solver sees the walls move: transient contacts while shaking stay shallow
         # (measured 3.1 % of d at most; a teleported container gave 2.4 d, DESIGN.md)
         assert diag["max_penetration"] < 0.05 * p.scale.min()
-        r = p.bounding_radius()
-        assert inside_container(p.container, p.position, r).all()
+        assert_contained(p)
         assert p.provenance["unsupported_grains"] <= 0.02 * p.n  # rattlers, not escapees
 
 
@@ -168,18 +170,38 @@ def test_lid_never_passes_through_grains(compacted):
     assert tops.max() < compacted.lid.height + 0.03 * d
 
 
-def test_lid_height_mode_stops_at_the_height():
+def _height_mode(height):
     spec = sphere_spec(n=120, protocol="compacted", container=S.Container(size=(1.0, 1.0, 1.0)),
-                       lid=S.Lid(enabled=True, mode="height", height=0.05, pressure=500.0),
+                       lid=S.Lid(enabled=True, mode="height", height=height, pressure=500.0),
                        shaking=S.Shaking(duration=0.5, plateau_window=0.25))
     p = build_pack(spec)
     press = [layer["press"] for layer in p.provenance["layers"] if "press" in layer][0]
-    if press["height_reached"]:
-        assert p.lid.height == pytest.approx(0.05, abs=0.0002)
-        assert p.lid.force <= 500.0 * p.lid.area * 1.01
-    else:  # the pack held the lid higher with the largest force
-        assert p.lid.force == pytest.approx(500.0 * p.lid.area, rel=0.05)
+    print(f"height {height}: {press}, lid at {p.lid.height:.5f} m with {p.lid.force:.4f} N "
+          f"(cap {500.0 * p.lid.area:.4f} N)")
+    return p, press
+
+
+def test_lid_height_mode_stops_at_the_height():
+    """A height the pack can be pushed to: 120 spheres in a 5.5 cm box reach 4.86 cm once
+    shaken, and the lid is asked for 4.60 cm. It must press on grains (contacts, a force
+    below the cap) and stop at the height."""
+    p, press = _height_mode(0.046)
+    assert press["contacts"] > 0 and p.lid.force > 0  # the lid pressed on the pile
+    assert press["height_reached"]
+    assert p.lid.height == pytest.approx(0.046, abs=0.0002)
+    assert p.lid.force <= 500.0 * p.lid.area * 1.01
     assert math.isnan(p.lid.target_force)
+    assert press["max_penetration"] < 0.03 * p.scale.min()
+    assert_balanced(p)
+
+
+def test_lid_height_mode_holds_where_the_force_cap_is_reached():
+    """A height the pack cannot be pushed to (3 cm, the pile is ~4.4 cm once pressed): the lid
+    stops higher, holding the capped force pressure x area."""
+    p, press = _height_mode(0.03)
+    assert not press["height_reached"]
+    assert p.lid.height > 0.03 + p.scale.min()
+    assert p.lid.force == pytest.approx(500.0 * p.lid.area, rel=0.05)
     assert press["max_penetration"] < 0.03 * p.scale.min()
 
 

@@ -7,8 +7,9 @@ import pytest
 
 from particula_mj.grains.distributions import split_counts
 from particula_mj.particula_compat import read_parameters
-from particula_mj.sim.deposit import inside_container
 from particula_mj.sim.protocol import build_pack
+
+from checks import assert_contained
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "shared" / "particula-examples"
 if not EXAMPLES.is_dir():
@@ -27,8 +28,7 @@ def test_example_runs(path):
     pack = build_pack(spec)
     assert pack.n == CI_GRAINS
     assert np.isfinite(pack.position).all()
-    active = pack.active
-    assert inside_container(pack.container, pack.position[active], pack.bounding_radius()[active]).all()
+    assert_contained(pack)
     assert pack.provenance["max_penetration"] < 0.05 * pack.scale.min()
     # grains per bed follow the bed proportions (largest remainder; a 1 % bed may get none)
     expected = split_counts(CI_GRAINS, [layer.proportion for layer in spec.layers])

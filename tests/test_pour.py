@@ -8,8 +8,9 @@ import pytest
 from scipy.stats import spearmanr
 
 from particula_mj import spec as S
-from particula_mj.sim.deposit import inside_container
 from particula_mj.sim.protocol import build_pack
+
+from checks import assert_balanced, assert_contained
 
 
 def sphere_spec(n=100, seed=3, **group):
@@ -25,13 +26,10 @@ def test_small_pour_ends_at_rest_inside_without_deep_overlap(small_pack):
     p = small_pack
     prov = p.provenance
     d_min = p.scale.min()
-    settle = prov["solver"]["settle_speed"]
-    assert prov["layers"][0]["max_speed"] < settle
-    # every centroid inside the walls and below the nominal top
-    r = p.bounding_radius()
-    assert inside_container(p.container, p.position, r).all()
-    assert (p.position[:, 2] <= p.container.size[2]).all()
-    assert (p.position[:, 2] >= r * 0.99).all()  # nothing sank through the floor
+    # at rest: every grain's contact forces carry its weight (tests/checks.py)
+    assert_balanced(p)
+    # every grain's collided solid inside the simulated walls, above the floor, below the walls' top
+    assert_contained(p)
     # overlap: deepest contact below 3 % of the smallest diameter
     assert prov["max_penetration"] < 0.03 * d_min
     # sphere-sphere overlap from the geometry agrees
@@ -66,8 +64,9 @@ def test_perlin_grains_pour_and_rest():
     p = build_pack(sphere_spec(n=60, shape=shape))
     assert len(p.shapes) == 6 and set(np.unique(p.shape_id)) <= set(range(6))
     assert p.provenance["max_penetration"] < 0.05 * p.scale.min()
-    assert p.provenance["layers"][0]["max_speed"] < p.provenance["solver"]["settle_speed"]
     assert np.all(np.isfinite(p.position))
+    assert_balanced(p)
+    assert_contained(p)
 
 
 def test_cemented_layer_is_static_and_disappeared_layer_is_gone():

@@ -5,16 +5,16 @@ preset unless the case is about a preset. For every case the same checks run
 (:func:`check_stable`):
 
 * no NaN or Inf in any pose;
-* every grain inside the container: centroid within the walls (no slack beyond 1e-6 m),
-  above the floor by at least half a radius less than its bounding radius, and below the
-  container's top (and below the lid, when there is one);
+* every grain inside the container: no point of its collided solid past the simulated walls
+  or under the floor by more than the deepest contact, none above the walls' top, and every
+  centroid below the lid when there is one (tests/checks.py);
 * the deepest interpenetration (MuJoCo contacts of the final state, every grain awake) below
   ``pen`` times the smallest grain's diameter, a fraction stated per case (3 % where
   nothing else is said: the "few percent" of issue 3, and 5-10x the 0.3-0.6 % the balanced
   preset gives on an ordinary pour, so a regression shows before the case breaks);
-* at rest: the fastest grain of the last phase (pour, shake or press) slower than the
-  resolved settle speed, i.e. the kinetic energy has decayed (the run raises if it never
-  does);
+* at rest: every live grain's contact forces carry its weight, up to what friction can
+  carry (tests/checks.py; the speed test that ended the run is reported, not re-asserted:
+  the run raises when it fails);
 * MuJoCo warnings surfaced: ``provenance['mujoco_warnings']`` exists and is empty (a
   warning would be reported there by name and count).
 
@@ -26,8 +26,9 @@ import numpy as np
 import pytest
 
 from particula_mj import spec as S
-from particula_mj.sim.deposit import inside_container
 from particula_mj.sim.protocol import build_pack
+
+from checks import assert_balanced, assert_contained
 
 D = 0.01
 """Default grain diameter, m."""
@@ -58,20 +59,18 @@ def check_stable(pack, pen: float = 0.03) -> dict:
     prov = pack.provenance
     d_min = float(pack.scale.min())
     assert np.isfinite(pack.position).all() and np.isfinite(pack.quaternion).all()
-    r = pack.bounding_radius()
     act = pack.active
-    assert inside_container(pack.container, pack.position[act], r[act], tol=1e-6).all()
-    assert (pack.position[act, 2] <= pack.container.size[2]).all()
+    contained = assert_contained(pack)
     if pack.lid is not None:
         assert (pack.position[act, 2] < pack.lid.height).all()
     depth = prov["max_penetration"] / d_min
     assert depth < pen, f"penetration {depth:.4f} d_min >= {pen}"
+    balance = assert_balanced(pack)
     speed = final_speed(prov)
-    assert speed < prov["solver"]["settle_speed"]
     assert "mujoco_warnings" in prov
     assert prov["mujoco_warnings"] == {}, f"MuJoCo warnings: {prov['mujoco_warnings']}"
     figures = {"pen_over_dmin": depth, "final_speed": speed, "settle_speed": prov["solver"]["settle_speed"],
-               "timestep": prov["solver"]["timestep"], "simulated_s": prov["simulated_time"]}
+               "timestep": prov["solver"]["timestep"], "simulated_s": prov["simulated_time"], **contained, **balance}
     print(figures)
     return figures
 
