@@ -13,6 +13,8 @@ from particula_mj import spec as S
 from particula_mj.sim import mjx_pour as mp
 from particula_mj.sim.batch import realization_specs, run_specs
 
+from checks import assert_contained
+
 
 def tiny_spec(**kw):
     base = dict(name="tiny", grain_count=7, seed=5, layers=(S.Layer(rest_time=0.05),),
@@ -34,11 +36,7 @@ def test_mjx_jax_pour_gives_finite_summaries_and_grains_inside(tmp_path):
         assert math.isfinite(s.porosity_bulk) and 0.2 < s.porosity_bulk < 0.95
         assert math.isfinite(s.max_penetration_over_d) and s.max_penetration_over_d < 0.05
         assert p.provenance["backend"] == "mjx" and p.provenance["mjx"]["impl"] == "jax"
-        hx, hy, hz = p.container.size[0] / 2, p.container.size[1] / 2, p.container.size[2]
-        r = p.bounding_radius()
-        assert (np.abs(p.position[:, 0]) + r <= hx + 1e-4).all()
-        assert (np.abs(p.position[:, 1]) + r <= hy + 1e-4).all()
-        assert (p.position[:, 2] - r >= -1e-4).all() and (p.position[:, 2] <= hz).all()
+        assert_contained(p)  # collided solids inside the simulated walls, below their top
         assert len(p.contacts) > 0  # resting grains touch the floor and each other
     # the two worlds were staged from their own seeds: different packs
     assert not np.allclose(packs[0].position, packs[1].position)

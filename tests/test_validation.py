@@ -123,3 +123,31 @@ def test_force_balance_of_a_resting_column():
     fb = force_balance(replace(p, contacts=floating), gravity=9.81)
     assert fb["residual"][0] == pytest.approx(1.0 + w[1] / w[0])
     assert fb["residual"][1] == pytest.approx(0.0, abs=1e-12)
+
+
+# -- the test-size subset of benchmarks/validation.py ----------------------------------------------
+
+def _benchmark():
+    spec = importlib.util.spec_from_file_location("validation_benchmark", ROOT / "benchmarks" / "validation.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+SUBSET = {
+    # case: (interior solid fraction at the benchmark's 'small' size, allowed distance of the
+    #        'ci'-size mean of realizations 0 and 1); see docs/validation.md for both numbers
+}
+
+
+@pytest.mark.parametrize("case", sorted(SUBSET))
+def test_ci_size_pack_is_near_the_validated_value(case):
+    bench = _benchmark()
+    reference, band = SUBSET[case]
+    rows = [bench.run_job(case, "ci", k) for k in range(2)]
+    failed = [r["error"] for r in rows if not r["ok"]]
+    assert not failed, failed[0]
+    ci = mean_confidence_interval([r["phi_interior"]["2"] for r in rows])
+    print(f"{case}: ci size {ci.mean:.4f} (packs {[round(r['phi_interior']['2'], 4) for r in rows]}), "
+          f"validated {reference:.4f} +- {band:.4f}")
+    assert abs(ci.mean - reference) <= band
