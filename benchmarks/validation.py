@@ -67,7 +67,7 @@ class Size:
 
 SIZES = {
     "ci": Size(grains=400, realizations=2, band=2.0, shape_factor=0.75),
-    "small": Size(grains=1000, realizations=5, band=2.0, shape_factor=0.5),
+    "small": Size(grains=1000, realizations=3, band=2.0, shape_factor=0.5),
     "full": Size(grains=2000, realizations=16, band=3.0, shape_factor=0.5),
 }
 MAX_LAYER_TIME = 20.0

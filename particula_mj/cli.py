@@ -2,9 +2,12 @@
 
 Subcommands register themselves in :func:`build_parser`; each has an ``_add_<name>_parser``
 function that defines its flags and a ``_cmd_<name>(args) -> int`` handler that does the
-work. Bad input anywhere (``ValueError``, including :class:`~particula_mj.spec.SpecError`,
+work. Bad input anywhere (``ValueError``, including :class:`~particula_mj.errors.SpecError`,
 and ``FileNotFoundError``) becomes one line ``particula-mj: error: <message>`` on stderr and
-exit code 2, never a traceback; argparse's own usage errors are cut to the same one line.
+exit code 2, never a traceback; argparse's own usage errors are cut to the same one line. A
+run that failed (:class:`~particula_mj.errors.RunFailed`: diverged, not settled, container
+full, a Warp budget overflow; any ``RuntimeError``) is one line ``particula-mj: failed: ...``
+and exit code 1.
 
 Adding a subcommand::
 
@@ -21,6 +24,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import tomllib
 from dataclasses import fields
@@ -164,7 +168,10 @@ def _write_mesh(grain, path: Path) -> None:
     import trimesh
 
     path.parent.mkdir(parents=True, exist_ok=True)
-    trimesh.Trimesh(vertices=grain.vertices, faces=grain.faces, process=False).export(str(path))
+    from .io._atomic import atomic_path
+
+    with atomic_path(path) as tmp:
+        trimesh.Trimesh(vertices=grain.vertices, faces=grain.faces, process=False).export(str(tmp))
 
 
 def _grain_record(grain, metrics, seed: int, path: Path | None) -> dict:
@@ -228,41 +235,22 @@ def _cmd_grain(args) -> int:
 
 # -- framework -----------------------------------------------------------------------------
 
-def _add_run_parser(sub) -> None:
-    from .commands import add_run_parser
+def _lazy_parser(name: str, module: str) -> Callable:
+    """``_add_<name>_parser``: imports ``module`` (relative to this package) only when the
+    parser is built, then calls its ``add_<name>_parser``."""
 
-    add_run_parser(sub)
+    def add(sub) -> None:
+        from importlib import import_module
 
+        getattr(import_module(module, __package__), f"add_{name}_parser")(sub)
 
-def _add_convert_parser(sub) -> None:
-    from .commands import add_convert_parser
-
-    add_convert_parser(sub)
-
-
-def _add_analyze_parser(sub) -> None:
-    from .commands import add_analyze_parser
-
-    add_analyze_parser(sub)
+    add.__name__ = f"_add_{name}_parser"
+    return add
 
 
-def _add_export_parser(sub) -> None:
-    from .commands import add_export_parser
-
-    add_export_parser(sub)
-
-
-def _add_sweep_parser(sub) -> None:
-    from .commands import add_sweep_parser
-
-    add_sweep_parser(sub)
-
-
-def _add_render_parser(sub) -> None:
-    from .render import add_render_parser
-
-    add_render_parser(sub)
-
+_add_run_parser, _add_convert_parser, _add_analyze_parser, _add_export_parser, _add_sweep_parser = (
+    _lazy_parser(name, ".commands") for name in ("run", "convert", "analyze", "export", "sweep"))
+_add_render_parser = _lazy_parser("render", ".render.cli")
 
 _SUBCOMMANDS: list[Callable] = [_add_run_parser, _add_convert_parser, _add_analyze_parser, _add_export_parser,
                                 _add_sweep_parser, _add_grain_parser, _add_render_parser]
@@ -287,6 +275,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the console script; returns the exit code (0 ok, 1 failed run, 2 bad input)."""
+    # MuJoCo Warp allocates CUDA memory of its own beside XLA's: JAX must not take 75 % of the
+    # GPU at its start (sweep --backend mjx; see docs/mjx.md). Only this entry point sets it.
+    os.environ.setdefault("XLA_PYTHON_CLIENT_PREALLOCATE", "false")
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
@@ -299,12 +290,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         commands = ", ".join(a.__name__[len("_add_"):-len("_parser")] for a in _SUBCOMMANDS)
         print(_error_line(f"a command is required: {commands} (see {PROG} --help)"), file=sys.stderr)
         return 2
+    from .errors import RunFailed, SpecError
+
     try:
         return int(args.handler(args) or 0)
-    except (ValueError, FileNotFoundError) as exc:
+    except (SpecError, ValueError, FileNotFoundError) as exc:  # bad input
         print(_error_line(str(exc) or type(exc).__name__), file=sys.stderr)
         return 2
-    except RuntimeError as exc:  # a run that failed (diverged, did not settle, grain escaped)
+    except (RunFailed, RuntimeError) as exc:  # a run that failed (diverged, did not settle, grain escaped)
         print(f"{PROG}: failed: {' '.join(str(exc).split())}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:

@@ -19,21 +19,7 @@ from typing import Any, get_args, get_origin, get_type_hints
 
 import tomli_w
 
-
-class SpecError(ValueError):
-    """A bad value in a spec: names the field, the value and what is allowed."""
-
-    def __init__(self, field_name: str, value: Any, allowed: str):
-        self.field = field_name
-        self.value = value
-        self.allowed = allowed
-        super().__init__(f"{field_name} = {value!r}: {allowed}")
-
-    def __reduce__(self):  # picklable: a worker process's error reaches the caller intact
-        return SpecError, (self.field, self.value, self.allowed)
-
-    def prefixed(self, prefix: str) -> "SpecError":
-        return SpecError(f"{prefix}.{self.field}" if prefix else self.field, self.value, self.allowed)
+from .errors import SpecError
 
 
 def _require(name: str, value: Any, ok: bool, allowed: str) -> None:
@@ -51,11 +37,6 @@ def _positive(name: str, value: float | None, allow_none: bool = False) -> None:
 def _nonnegative(name: str, value: float) -> None:
     _require(name, value, isinstance(value, (int, float)) and math.isfinite(value) and value >= 0,
              "must be a finite number >= 0")
-
-
-def _fraction(name: str, value: float, low_open: bool = False) -> None:
-    ok = isinstance(value, (int, float)) and (0 < value <= 1 if low_open else 0 <= value <= 1)
-    _require(name, value, ok, "must be in (0, 1]" if low_open else "must be in [0, 1]")
 
 
 def _choice(name: str, value: Any, options: tuple[str, ...]) -> None:
@@ -305,13 +286,6 @@ class Container:
                  "must be in [0, 1)")
         _nonnegative("friction", self.friction)
 
-    @property
-    def footprint_area(self) -> float:
-        """Inner cross-section area, m^2."""
-        if self.kind == "cylinder":
-            return math.pi * self.size[0] ** 2 / 4
-        return self.size[0] * self.size[1]
-
 
 @dataclass(frozen=True)
 class Shaking:
@@ -389,7 +363,7 @@ class SolverSettings:
     """MuJoCo settings; None means "chosen from the preset and the grains".
 
     Attributes:
-        preset: 'fast', 'balanced' or 'accurate' (see particula_mj.sim.presets).
+        preset: 'fast', 'balanced' or 'accurate' (see particula_mj.plan.presets).
         timestep: s; None: from the smallest grain (preset fraction of sqrt(d_min / g)).
         solver: 'Newton', 'CG' or 'PGS'.
         iterations: solver iterations.
@@ -436,8 +410,8 @@ class SolverSettings:
         if self.solimp is not None:
             _require("solimp", self.solimp, len(self.solimp) == 3 and 0 < self.solimp[0] <= self.solimp[1] < 1
                      and self.solimp[2] > 0, "must be (dmin, dmax, width) with 0 < dmin <= dmax < 1, width > 0")
-        _positive("sleep_tolerance", self.sleep_tolerance, allow_none=True)
-        _positive("settle_speed", self.settle_speed, allow_none=True)
+        for name in ("sleep_tolerance", "settle_speed"):
+            _positive(name, getattr(self, name), allow_none=True)
         _positive("max_layer_time", self.max_layer_time)
         _positive("deposition_rate", self.deposition_rate, allow_none=True)
         _positive("drop_height", self.drop_height)
@@ -649,7 +623,9 @@ def loads(text: str, base_dir: Path | str | None = None) -> PackSpec:
 
 def dump(spec: PackSpec, path: str | Path) -> None:
     """Write a TOML spec file."""
-    Path(path).write_text(dumps(spec))
+    from .io._atomic import write_text
+
+    write_text(path, dumps(spec))
 
 
 __all__ = [

@@ -79,7 +79,7 @@ def test_container_excursion_is_exact_for_spheres():
 
 
 def test_container_excursion_in_a_cylinder_uses_the_wall_segments():
-    from particula_mj.scene.builder import CYLINDER_SEGMENTS
+    from particula_mj.container import CYLINDER_SEGMENTS
 
     R, r = 0.05, 0.005
     c = math.pi / CYLINDER_SEGMENTS  # a segment corner lies 1/cos(pi/N) farther out than the circle

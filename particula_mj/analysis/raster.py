@@ -24,6 +24,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import ConvexHull
 
+from ..container import side_walls
+
 _PRIMITIVES = ("sphere", "ellipsoid", "box", "cylinder")
 
 
@@ -149,11 +151,6 @@ class PackSolids:
         """(n,) bool, grains that are exact spheres."""
         return np.isfinite(self.radius)
 
-    def world_support(self, g: int) -> np.ndarray:
-        """(v, 3) world-frame support points of row ``g``, m."""
-        s = self.shapes[self.shape_id[g]]
-        return (self.scale[g] * s.support) @ self.rotation[g].T + self.position[g]
-
     def world_parts(self, g: int) -> list[np.ndarray]:
         """World-frame hull vertices of each convex part of row ``g`` (curved primitives:
         their sampled surface), m."""
@@ -249,25 +246,16 @@ def container_excursion(pack, solids: PackSolids | None = None) -> np.ndarray:
     """How far each active grain's collided solid reaches through the container as simulated:
     past a side wall's inner face or below the floor (z = 0).
 
-    The side walls are those MuJoCo collides: a box's four faces, or a cylinder's
-    ``CYLINDER_SEGMENTS`` flat segments whose inscribed circle is the nominal wall (a grain
-    may sit beyond that circle in the segments' corners without touching anything).
+    The side walls are those MuJoCo collides (:func:`particula_mj.container.side_walls`): a
+    box's four faces, or a cylinder's flat segments whose inscribed circle is the nominal wall
+    (a grain may sit beyond that circle in the segments' corners without touching anything).
 
     Returns:
         (n_active,) float, m: the largest excursion of each grain (negative: clear of every
         wall and the floor by that much).
     """
     sol = pack_solids(pack) if solids is None else solids
-    c = pack.container
-    if c.kind == "cylinder":
-        from ..scene.builder import CYLINDER_SEGMENTS
-
-        a = 2 * np.pi * np.arange(CYLINDER_SEGMENTS) / CYLINDER_SEGMENTS
-        walls = np.stack([np.cos(a), np.sin(a), np.zeros_like(a)], axis=1)
-        faces = np.full(len(a), c.size[0] / 2)
-    else:
-        walls = np.array([[1.0, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]])
-        faces = np.array([c.size[0], c.size[0], c.size[1], c.size[1]]) / 2
+    walls, faces = side_walls(pack.container)
     dirs = np.vstack([walls, [[0.0, 0.0, -1.0]]])
     return (reach(sol, dirs) - np.append(faces, 0.0)).max(axis=1)
 
@@ -331,13 +319,6 @@ def check_memory(grid: Grid, bytes_per_voxel: float, max_bytes: float, what: str
             f"{what} at {res}voxel size {grid.voxel_size:.4g} m ({nx} x {ny} x {nz} voxels) needs "
             f"{need / 2**20:.1f} MiB, more than the memory cap max_bytes = {max_bytes / 2**20:.1f} MiB; "
             "lower the resolution, crop the region, or raise max_bytes")
-
-
-def _index_range(lo: float, hi: float, origin: float, h: float, n: int) -> tuple[int, int]:
-    """Voxel indices [i0, i1) whose centres lie in [lo, hi]."""
-    i0 = max(int(np.ceil((lo - origin) / h - 0.5)), 0)
-    i1 = min(int(np.floor((hi - origin) / h - 0.5)) + 1, n)
-    return i0, i1
 
 
 def _quadratic_interval(a, b, c):

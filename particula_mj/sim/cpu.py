@@ -9,36 +9,29 @@ protocol above it only speaks of grains, not of qpos addresses.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
+from .. import container
+from ..errors import SimulationDiverged
 from ..pack import CONTAINER_ID, LID_ID, Contacts
 from ..scene import builder
-from .population import Population
-from .presets import SolverOptions
+from ..plan.population import Population
+from ..plan.presets import SolverOptions
 
 PENDING, PARKED, RELEASED, CEMENTED, REMOVED = range(5)
 _WARNINGS = ("mjWARN_INERTIA", "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL",
              "mjWARN_BADQPOS", "mjWARN_BADQVEL", "mjWARN_BADQACC", "mjWARN_BADCTRL")
 
 
-class SimulationDiverged(RuntimeError):
-    """The simulation produced NaN/Inf or MuJoCo reported bad accelerations."""
-
-
 @dataclass
 class StepTimer:
-    """Wall time inside MuJoCo versus total, s."""
+    """Steps taken and wall time spent inside MuJoCo, s."""
 
     mujoco_s: float = 0.0
     steps: int = 0
-    started: float = field(default_factory=time.perf_counter)
-
-    @property
-    def total_s(self) -> float:
-        return time.perf_counter() - self.started
 
 
 class Simulation:
@@ -66,6 +59,16 @@ class Simulation:
         self._index()
 
     # -- structure ------------------------------------------------------------------------
+    @classmethod
+    def all_released(cls, pop: Population, opts: SolverOptions, spec: mujoco.MjSpec,
+                     layout: builder.SceneLayout) -> "Simulation":
+        """A simulation of a scene whose grains are all in ``spec`` already, released (the
+        scene of an MJX batch: its packs' poses and contacts)."""
+        sim = cls(pop, opts, spec, layout)
+        sim.status[:] = RELEASED
+        sim._index()
+        return sim
+
     def _index(self) -> None:
         m = self.model
         n = self.pop.n
@@ -87,7 +90,6 @@ class Simulation:
         lid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "lid")
         if lid >= 0:
             self.body_to_grain[lid] = LID_ID
-        self.lid_body = lid
         self._qidx = (self.qadr[:, None] + np.arange(7)[None, :])
         self._vidx = (self.vadr[:, None] + np.arange(6)[None, :])
 
@@ -142,6 +144,12 @@ class Simulation:
         live = np.flatnonzero((self.status == RELEASED) | (self.status == PARKED))
         out[live] = self.qpos(live)
         return out
+
+    def reset_state(self, qpos: np.ndarray) -> None:
+        """Reset MjData to the model's defaults, then set ``qpos`` (nq,) and zero velocities."""
+        mujoco.mj_resetData(self.model, self.data)
+        self.data.qpos[:] = qpos
+        self.data.qvel[:] = 0.0
 
     def release(self, indices: np.ndarray, pos: np.ndarray, quat: np.ndarray, vel: np.ndarray) -> None:
         """Release parked grains at ``pos`` (k, 3) with orientation ``quat`` (k, 4) and
@@ -200,12 +208,7 @@ class Simulation:
         p = self.qpos(live)[:, :3]
         c = self.pop.container
         t = c.wall_thickness
-        if c.kind == "cylinder":
-            out = np.hypot(p[:, 0], p[:, 1]) > c.size[0] / 2 + t
-        else:
-            out = (np.abs(p[:, 0]) > c.size[0] / 2 + t) | (np.abs(p[:, 1]) > c.size[1] / 2 + t)
-        out |= p[:, 2] < -t
-        return live[out]
+        return live[container.escaped(c, p, t, -t)]
 
     def check_health(self) -> None:
         """Raise SimulationDiverged naming the step and the grain on NaN/Inf, bad qacc, or a

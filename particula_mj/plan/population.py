@@ -10,10 +10,11 @@ layer, so later stages never reorder grains.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
+from ..container import footprint_size, prism_volume
 from ..grains.distributions import moment, sample_diameters, split_counts
 from ..grains.grain import Grain
 from ..grains.metrics import grain_metrics
@@ -68,11 +69,6 @@ class Population:
         """(n,) bounding radii, m."""
         return self.shape_radius[self.shape_id] * self.diameter
 
-    def layer_slice(self, k: int) -> slice:
-        """Index range of layer ``k`` (grains are stored in release order)."""
-        idx = np.flatnonzero(self.layer == k)
-        return slice(int(idx[0]), int(idx[-1]) + 1) if len(idx) else slice(0, 0)
-
 
 def _unit_shapes(group: GrainGroup, count: int, rng: np.random.Generator) -> list[Grain]:
     shape = group.shape
@@ -121,12 +117,10 @@ def auto_container(container: Container, solid_volume: float, d_max: float) -> C
         solid_volume: total grain volume, m^3.
         d_max: largest grain bounding diameter, m (sets the wall thickness).
     """
-    x, y, z = container.size
-    if container.kind == "cylinder":
-        y = x
+    (x, y), z = footprint_size(container), container.size[2]
     if container.auto_size:
         bulk = solid_volume / (1.0 - container.estimated_porosity)
-        base = math.pi * x * x / 4 * z if container.kind == "cylinder" else x * y * z
+        base = prism_volume(container, x, y, z)
         s = (bulk / ((1.0 - container.buffer) * base)) ** (1.0 / 3.0)
         x, y, z = x * s, y * s, z * s
     if min(x, y) < 2.0 * d_max:
@@ -204,8 +198,3 @@ def plan_population(spec: PackSpec, rng: np.random.Generator | None = None) -> P
     container = auto_container(spec.container, solid, d_max)
     return Population(tuple(shapes), shape_volume, shape_radius, container=container,
                       group_names=tuple(names), **arr)
-
-
-def with_container(pop: Population, container: ContainerGeometry) -> Population:
-    """Return ``pop`` with another container (e.g. a test fixing the size)."""
-    return replace(pop, container=container)
