@@ -290,7 +290,7 @@ def summarize(rows: list[dict], size_name: str, band: float) -> list[dict]:
     """One summary per case with rows (the table's content)."""
     out = []
     for name, case in CASES.items():
-        mine = [r for r in rows if r["case"] == name and r.get("size") == size_name]
+        mine = list({r["k"]: r for r in reversed(rows) if r["case"] == name and r.get("size") == size_name}.values())
         if not mine:
             continue
         ok = [r for r in mine if r["ok"]]
