@@ -4,8 +4,9 @@ One row per case: the interior solid fraction of the packs we build (mean over r
 95 % confidence half-width, Student t), the published value or range with its source and
 conditions, the container's width over the mean grain diameter (D/d), our conditions, and a
 verdict: 'agrees' when our 95 % interval meets the published range, 'differs' otherwise (the
-case states the likely reason), 'did not rest' when realizations failed to come to rest
-(the first error is printed), 'trend' rows are judged within their family (below the table).
+case states the likely reason), 'not excluded' when it meets the range only because the interval
+is wider than DECISIVE_CI, 'did not rest' when realizations failed to come to rest (the first
+error is printed); 'trend' rows are judged within their family (below the table).
 
 Interior solid fraction: :func:`particula_mj.analysis.mesh_porosity` (exact sphere volumes /
 clipped hulls, overlap lenses of spheres removed) in :func:`particula_mj.analysis.
@@ -70,6 +71,9 @@ SIZES = {
     "small": Size(grains=1000, realizations=3, band=2.0, shape_factor=0.5),
     "full": Size(grains=2000, realizations=16, band=3.0, shape_factor=0.5),
 }
+DECISIVE_CI = 0.01
+"""A 95 % half-width above this cannot confirm agreement (the issue's target is 0.005): such a
+row says 'not excluded' instead of 'agrees'."""
 MAX_LAYER_TIME = 20.0
 """Simulated seconds a layer (pour, or settling after shaking) gets to come to rest (the
 package's default is 60): a pack that needs more is recorded as 'did not rest'."""
@@ -158,10 +162,17 @@ def _spheroid_case(aspect: float) -> Case:
                 nonspherical=True)
 
 
+def desmond_weeks(delta: float) -> tuple[float, float]:
+    """(random close packing fraction, skewness) of log-normal spheres of polydispersity delta
+    (std/mean) by Desmond & Weeks' (2014) empirical fit 0.634 + 0.0658 delta + 0.0857 S delta^2;
+    a log-normal's skewness is S = 3 delta + delta^3."""
+    skew = 3 * delta + delta**3
+    return 0.634 + 0.0658 * delta + 0.0857 * skew * delta**2, skew
+
+
 def _lognormal_case(delta: float) -> Case:
     size = pmj.SizeDistribution(kind="lognormal", mean=D, std=delta * D)
-    skew = 3 * delta + delta**3  # log-normal skewness at coefficient of variation delta
-    fit = 0.634 + 0.0658 * delta + 0.0857 * skew * delta**2
+    fit, skew = desmond_weeks(delta)
     ref = Reference(None, None, f"rises with polydispersity delta and skewness S; Desmond & Weeks 2014 PRE 90, 022204 "
                     f"empirical fit 0.634 + 0.0658 delta + 0.0857 S delta^2 = {fit:.3f} (delta {delta:g}, S {skew:.2f})")
     return Case(f"lognormal_{delta:g}", "lognormal", delta, lambda n, s=size: _spec(n, size=s), ref,
@@ -308,7 +319,12 @@ def summarize(rows: list[dict], size_name: str, band: float) -> list[dict]:
         else:
             lo, hi = ci.mean - ci.half_width, ci.mean + ci.half_width
             meets = (ref.low is None or hi >= ref.low) and (ref.high is None or lo <= ref.high)
-            verdict = "agrees" if meets else f"differs: {case.reason}"
+            if not meets:
+                verdict = f"differs: {case.reason}"
+            elif ci.half_width > DECISIVE_CI:
+                verdict = f"not excluded (CI {ci.half_width:.3f} too wide to decide)"
+            else:
+                verdict = "agrees"
         out.append({"case": name, "family": case.family, "x": case.x, "n_grains": mine[0]["n_grains"],
                     "realizations": len(mine), "ok": len(ok), "band": band, "mean": ci.mean,
                     "ci95": ci.half_width, "std": ci.std, "n": ci.n,
@@ -342,7 +358,8 @@ def trends(summary: list[dict]) -> list[str]:
         seq = [rcp] + ln
         rises = all(b["mean"] + b["ci95"] >= a["mean"] - a["ci95"] for a, b in zip(seq, seq[1:]))
         lines.append(f"log-normal: solid fraction {'rises' if rises else 'does NOT rise'} with polydispersity "
-                     f"(within CIs): delta 0: {rcp['mean']:.4f}, " + ", ".join(f"{s['x']:g}: {s['mean']:.4f}" for s in ln))
+                     f"(within CIs): delta 0: {rcp['mean']:.4f}, " + ", ".join(
+                         f"{s['x']:g}: {s['mean']:.4f} (Desmond & Weeks fit {desmond_weeks(s['x'])[0]:.3f})" for s in ln))
     pl = by.get("perlin", [])
     for tag in ("mono", "lognormal"):
         pair = sorted((s for s in pl if f"_{tag}_" in s["case"]), key=lambda s: s["x"])
