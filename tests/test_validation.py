@@ -10,6 +10,7 @@ docs/validation.md) within a stated band: a regression guard, not the validation
 
 import importlib.util
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -128,15 +129,26 @@ def test_force_balance_of_a_resting_column():
 # -- the test-size subset of benchmarks/validation.py ----------------------------------------------
 
 def _benchmark():
-    spec = importlib.util.spec_from_file_location("validation_benchmark", ROOT / "benchmarks" / "validation.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    """benchmarks/validation.py as a module (registered first: its dataclasses need it)."""
+    name = "validation_benchmark"
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, ROOT / "benchmarks" / "validation.py")
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return sys.modules[name]
 
 
 SUBSET = {
-    # case: (interior solid fraction at the benchmark's 'small' size, allowed distance of the
-    #        'ci'-size mean of realizations 0 and 1); see docs/validation.md for both numbers
+    # case: (interior solid fraction at the benchmark's 'small' size (mean of its realizations),
+    #        band). The band is the measured difference between the 'ci'-size mean (3 packs) and
+    #        that value, plus 3 standard errors of a 2-pack mean at 'ci' size (docs/validation.md,
+    #        "What the CI-size subset checks"). Spheroids (they do not come to rest) and Perlin
+    #        grains (minutes a pack at this size) are not in the subset.
+    "rcp": (0.6452, 0.014),
+    "friction_0.5": (0.6021, 0.016),
+    "friction_1": (0.5966, 0.016),
+    "lognormal_0.5": (0.7046, 0.024),
 }
 
 
