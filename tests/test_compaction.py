@@ -103,7 +103,7 @@ def test_dense_is_denser_than_loose_for_the_same_seed_and_grains(loose, dense):
 
 def test_frictional_loose_pour_is_in_the_poured_range(loose):
     """Poured frictional spheres (friction 0.5): porosity 0.38-0.42 (many DEM studies and
-    experiments; docs/validation.md), the published range as it is. The interior here holds
+    experiments; docs/references.md, docs/validation.md), the published range as it is. The interior here holds
     ~200 grains; its seed-to-seed scatter was measured at 0.006 (3 seeds), which this one-seed
     test does not widen the range for: benchmarks/validation.py gives the mean with its CI."""
     porosity = pack_interior(loose).porosity
@@ -113,7 +113,7 @@ def test_frictional_loose_pour_is_in_the_poured_range(loose):
 
 def test_frictionless_dense_is_near_random_close_packing(frictionless_dense):
     """Random close packing of equal hard spheres: solid fraction 0.634-0.645, porosity
-    0.355-0.366 (Scott & Kilgour 1969; Song, Wang & Makse 2008; docs/validation.md), the
+    0.355-0.366 (Scott & Kilgour 1969; Song, Wang & Makse 2008; docs/references.md, docs/validation.md), the
     published range as it is. Two known biases push ours lower (docs/validation.md):
     MuJoCo's soft contacts let spheres overlap (mean overlap asserted below 0.6 % of d, which
     compresses the pack by ~3 x overlap / d), and frictionless spheres settling on a flat
@@ -136,7 +136,7 @@ def test_no_grain_leaves_the_container_while_shaking(dense, frictionless_dense):
         assert diag["escaped"] == 0
         assert diag["max_tracking_error"] < 0.5  # the walls follow the targets
         # the solver sees the walls move: transient contacts while shaking stay shallow
-        # (measured 3.1 % of d at most; a teleported container gave 2.4 d, DESIGN.md)
+        # (measured 3.1 % of d at most; a teleported container gave 2.4 d, docs/references.md)
         assert diag["max_penetration"] < 0.05 * p.scale.min()
         assert_contained(p)
         assert p.provenance["unsupported_grains"] <= 0.02 * p.n  # rattlers, not escapees
