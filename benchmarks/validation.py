@@ -155,7 +155,7 @@ def _spheroid_case(aspect: float) -> Case:
         ref = Reference(None, None, "trend: rises from the sphere value to a maximum near aspect 0.6-0.7 and ~1.5, "
                         "falls for extreme aspects (Donev et al. 2004; Man et al. 2005 PRL 94, 198001)")
     return Case(f"spheroid_{aspect:g}", "spheroid", aspect, lambda n, s=shape: _spec(n, shape=s), ref,
-                f"spheroids c/a = {aspect:g} (collided as a {shape.max_hull_vertices}-vertex hull), {DENSE}",
+                f"spheroids c/a = {aspect:g} (MuJoCo ellipsoid primitives), {DENSE}",
                 reason=("Donev et al. compress hard ellipsoids without gravity (Lubachevsky-Stillinger); a pour "
                         "under gravity orders the grains (flat faces down) and shaking at a fixed amplitude "
                         "may not reach their jammed density"),
@@ -396,7 +396,8 @@ def format_markdown(summary: list[dict]) -> str:
     for s in summary:
         val = "n/a" if not math.isfinite(s["mean"]) else f"{s['mean']:.4f} +- {s['ci95']:.4f}"
         verdict = s["verdict"].split(":")[0]
-        lines.append(f"| {s['case']} | {s['n_grains']} | {s['realizations']} ({s['ok']}) | {s['width_over_d']:.1f} | "
+        width = f"{s['width_over_d']:.1f}" if math.isfinite(s["width_over_d"]) else "-"
+        lines.append(f"| {s['case']} | {s['n_grains']} | {s['realizations']} ({s['ok']}) | {width} | "
                      f"{val} | {_published(s)} | {s['cpu_s']:.0f} | {verdict} |")
     return "\n".join(lines)
 
