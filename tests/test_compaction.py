@@ -117,8 +117,8 @@ def test_frictionless_dense_is_near_random_close_packing(frictionless_dense):
     published range as it is. Two known biases push ours lower (docs/validation.md):
     MuJoCo's soft contacts let spheres overlap (mean overlap asserted below 0.6 % of d, which
     compresses the pack by ~3 x overlap / d), and frictionless spheres settling on a flat
-    floor order mildly into layers. Measured 0.350 (mean overlap 0.24 % of d) with the
-    'balanced' preset; where it is outside the range this test fails (it is not widened)."""
+    floor order mildly into layers. Measured 0.3489 (mean overlap 0.09 % of d) with the
+    'balanced' preset: outside the range, so this test fails (it is not widened)."""
     p = frictionless_dense
     c = p.contacts.between_grains()
     assert -c.distance.mean() < 0.006 * p.scale.min()
