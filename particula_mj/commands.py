@@ -94,9 +94,10 @@ def _fmt(por: dict, key: str) -> str:
         reason = por.get(f"{key}_error")
         return "n/a" + (f" ({reason})" if reason else "")
     v = entry.get("mesh") or entry.get("voxel")
+    band = f", wall band {por['wall_band']:.2g} d" if key == "interior" and "wall_band" in por else ""
     unc = v.get("uncertainty")
     return f"{_num(v.get('porosity'), '.4f')}" + (f" +- {unc:.4f}" if unc is not None and unc == unc else "") + \
-        f" ({v['method']})"
+        f" ({v['method']}{band})"
 
 
 HDF5_SUFFIXES = (".h5", ".hdf5")
@@ -234,12 +235,12 @@ def cmd_export(args: argparse.Namespace) -> int:
     elif args.what == "mesh":
         from .io.meshes import export_meshes
 
-        written = export_meshes(pack, out, per_grain=args.per_grain)
+        written = export_meshes(pack, out, per_grain=args.per_grain, geometry=args.geometry)
     elif args.what == "voxels":
         from .io.voxels import export_voxels
 
         written = export_voxels(pack, out, voxels_per_diameter=args.voxels_per_diameter, voxel_size=args.voxel_size,
-                                labels=args.labels)
+                                labels=args.labels, region=args.region)
     elif args.what == "results-dat":
         from .io.particula.results import write_results_dat
 
@@ -328,7 +329,7 @@ def add_convert_parser(sub) -> None:
 
 
 def add_analyze_parser(sub) -> None:
-    from .analysis import DEFAULT_VOXELS_PER_DIAMETER, DEFAULT_WALL_BAND
+    from .analysis import DEFAULT_VOXELS_PER_DIAMETER, DEFAULT_WALL_BAND, MIN_WALL_BAND
 
     p = sub.add_parser("analyze", help="porosity, coordination, forces, fabric, shape statistics of a pack",
                        description="Analyse a pack file: porosity (bulk and interior, by exact mesh volumes "
@@ -336,9 +337,10 @@ def add_analyze_parser(sub) -> None:
     p.add_argument("pack", metavar="PACK", help="pack file written by 'particula-mj run' (.h5)")
     p.add_argument("--json", action="store_true", help="print JSON (SI units: m, m^3, N; lengths also in mean "
                    "diameters where a key ends in _d) instead of text with units")
-    p.add_argument("--wall-band", type=argtypes.nonnegative_float, default=DEFAULT_WALL_BAND,
+    p.add_argument("--wall-band", type=argtypes.nonnegative_float, default=None,
                    help="band left out of the interior region next to walls, floor and top surface, in mean "
-                        f"grain diameters, >= 0 (default {DEFAULT_WALL_BAND:g})")
+                        f"grain diameters, >= 0 (default: adapted to the pack, {MIN_WALL_BAND:g}-"
+                        f"{DEFAULT_WALL_BAND:g}; the band used is reported)")
     p.add_argument("--voxels-per-diameter", type=argtypes.positive_float, default=DEFAULT_VOXELS_PER_DIAMETER,
                    help="voxel resolution of the voxel porosity estimate, voxels per mean grain diameter, > 0 "
                         f"(default {DEFAULT_VOXELS_PER_DIAMETER:g})")
@@ -357,11 +359,19 @@ def add_export_parser(sub) -> None:
                    "coordination; the container in <name>_container.vtu); voxels .npy/.h5/.hdf5/.tif/.tiff; "
                    "results-dat any name; with --per-grain a folder or a name pattern")
     p.add_argument("--per-grain", action="store_true", help="meshes: one file per grain (grain_00000.stl, ...)")
+    p.add_argument("--geometry", choices=["collided", "surface", "collision"], default="collided",
+                   help="meshes: 'collided' (default) the solids MuJoCo simulated; 'surface' the "
+                        "full-resolution surface meshes (they reach beyond the simulated solids); "
+                        "'collision' the stored convex parts")
     p.add_argument("--voxels-per-diameter", type=argtypes.positive_float, default=10.0,
                    help="voxels: resolution, voxels per mean grain diameter, > 0 (default 10)")
     p.add_argument("--voxel-size", type=argtypes.positive_float, help="voxels: voxel edge in metres, > 0 "
                    "(overrides --voxels-per-diameter)")
-    p.add_argument("--labels", action="store_true", help="voxels: also write the label image (grain id per voxel)")
+    p.add_argument("--labels", action="store_true",
+                   help="voxels: also write the label image (grain id per voxel), as <stem>.labels.<suffix>")
+    p.add_argument("--region", choices=["pack", "container", "interior", "grains"], default="pack",
+                   help="voxels: what the image covers: the pack, floor to top surface (default); the whole "
+                        "container; the interior region of the porosity analysis; up to the highest grain")
     p.add_argument("--quiet", action="store_true", help="print nothing but errors")
     p.set_defaults(handler=cmd_export)
 
@@ -417,8 +427,9 @@ def add_sweep_parser(sub) -> None:
     p.add_argument("--scheduler", help="dask scheduler address (default: a LocalCluster on this machine)")
     p.add_argument("--packs", metavar="DIR", help="also write every pack into this folder (created if missing; "
                    "default: packs are not kept)")
-    p.add_argument("--wall-band", type=argtypes.nonnegative_float, default=4.0,
-                   help="band left out of the interior region, in mean grain diameters, >= 0 (default 4)")
+    p.add_argument("--wall-band", type=argtypes.nonnegative_float, default=None,
+                   help="band left out of the interior region, in mean grain diameters, >= 0 (default: "
+                        "adapted to each pack, 1-4)")
     p.add_argument("--out", default="sweep.h5", help="HDF5 table to write, .h5 or .hdf5 (default sweep.h5)")
     _spec_arguments(p, "table")
     p.set_defaults(handler=cmd_sweep)

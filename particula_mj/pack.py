@@ -2,9 +2,13 @@
 
 A pack holds a small library of unit grain shapes (each sized so that its target diameter
 is 1 m) and, per grain, which shape it uses, its scale (its target diameter, m), pose and
-properties. Grain ``i``'s surface in the world frame is::
+properties. Grain ``i``'s collided solid (every convex part ``p`` of its shape; a primitive's size) in the
+world frame is::
 
-    R(quaternion[i]) @ (scale[i] * shapes[shape_id[i]].vertices).T + position[i]
+    R(quaternion[i]) @ (scale[i] * shapes[shape_id[i]].parts[p].vertices).T + position[i]
+
+and its full-resolution surface the same with ``.vertices``. ``position`` is the collided
+solid's centroid; ``quaternion`` is (w, x, y, z).
 
 The container's floor is the plane z = 0 and its axis is the z axis (x = y = 0).
 """
@@ -110,13 +114,19 @@ class Pack:
         group: (n,) int, global group index into ``group_names``.
         group_names: names "layer/group".
         density: (n,) float, kg/m^3.
-        volume, area, sphericity, equivalent_diameter, mass: (n,) float (m^3, m^2, -, m, kg).
+        volume, area, sphericity, equivalent_diameter, mass: (n,) float (m^3, m^2, -, m, kg),
+            all of the collided solid (what MuJoCo simulated; ``mass`` is MuJoCo's body mass).
+        principal_axes: (n, 3) float, m, or None: full axis lengths of each collided solid's
+            equal-second-moment ellipsoid, descending.
+        inertia: (n, 3, 3) float, kg m^2, or None: each collided solid's inertia tensor about
+            its centroid, in the grain frame.
         active: (n,) bool, False for grains of disappeared layers.
         cemented: (n,) bool.
         contacts: final contacts.
         container: container geometry.
         lid: final lid state or None.
-        model_xml: compiled MuJoCo model as XML (re-open the pack in MuJoCo).
+        model_xml: the MuJoCo model of the settled pack as XML, keyframe 0 its final state
+            (:meth:`to_mujoco`).
         provenance: seed, versions, wall time per stage, settle diagnostics.
         analysis: results of analysis functions stored with the pack.
     """
@@ -144,6 +154,8 @@ class Pack:
     model_xml: str = ""
     provenance: dict[str, Any] = field(default_factory=dict)
     analysis: dict[str, Any] = field(default_factory=dict)
+    principal_axes: np.ndarray | None = None
+    inertia: np.ndarray | None = None
 
     @property
     def n(self) -> int:
@@ -162,9 +174,45 @@ class Pack:
         return self.shapes[self.shape_id[i]].scaled(self.scale[i])
 
     def bounding_radius(self) -> np.ndarray:
-        """(n,) radius of each grain's bounding sphere about its centroid, m."""
-        unit = np.array([np.linalg.norm(s.vertices, axis=1).max() for s in self.shapes])
+        """(n,) radius of each grain's collided solid's bounding sphere about its centroid, m."""
+        from .grains.solid import collided_solid
+
+        unit = np.array([collided_solid(s).circumradius for s in self.shapes])
         return unit[self.shape_id] * self.scale
+
+    def to_mujoco(self):
+        """The settled pack as a MuJoCo model and state.
+
+        Returns:
+            ``(mujoco.MjModel, mujoco.MjData)``: the stored model (``model_xml``) reset to
+            its keyframe 0, the pack as it ended (grains at their final poses with contacts
+            on, container and lid where they ended; see
+            :mod:`particula_mj.sim.settled_model`), with ``mj_forward`` applied. MJCF text
+            keeps 6 significant digits, so the grains' poses are then set from
+            ``position``/``quaternion`` (float64) as well.
+
+        Raises:
+            ValueError: the pack has no model, or one without that keyframe (a pack written
+                before packs stored their settled state).
+        """
+        import mujoco
+
+        if not self.model_xml:
+            raise ValueError("pack.model_xml: empty; only packs built by a simulation carry a MuJoCo model")
+        m = mujoco.MjModel.from_xml_string(self.model_xml)
+        if m.nkey == 0:
+            raise ValueError("pack.model_xml: has no keyframe, so not the settled state (the pack was written "
+                             "by an older particula_mj); rebuild the pack from its spec")
+        d = mujoco.MjData(m)
+        mujoco.mj_resetDataKeyframe(m, d, 0)
+        for i in np.flatnonzero(np.asarray(self.active, bool) & ~np.asarray(self.cemented, bool)):
+            body = m.body(f"grain{i}")
+            if body.jntnum[0] == 1:
+                a = m.jnt_qposadr[body.jntadr[0]]
+                d.qpos[a:a + 3] = self.position[i]
+                d.qpos[a + 3:a + 7] = self.quaternion[i]
+        mujoco.mj_forward(m, d)
+        return m, d
 
     def save(self, path: str | Path) -> Path:
         """Write the pack to HDF5 (see :mod:`particula_mj.io.hdf5`)."""

@@ -10,7 +10,14 @@ at the lid's lower face.
 The **interior** (:func:`interior_region`) excludes a band of ``wall_band`` mean diameters
 next to the side walls, the floor and the top surface. Near a wall the porosity is 1 and
 oscillates back to the bulk value within ~4-5 diameters (Benenati & Brosilow 1962; Mueller
-1992), so the default band is 4 diameters.
+1992), so the band is 4 diameters where the pack is large enough. By default
+(``wall_band=None``) the band adapts to the pack (:func:`auto_wall_band`): a quarter of the
+pack's smaller extent (its width, or its height up to the top surface) when that is below 4,
+so that the interior keeps half the width and half the height, but never below
+:data:`MIN_WALL_BAND` (1 diameter: the first, most ordered grain layer at a wall). A
+200-grain pack in a cube-like box (~5.6 diameters wide and high) gets a band of ~1.4
+diameters. The band used is reported; a small band leaves some of the wall's ordering in
+the interior value, which is then a little above the bulk porosity of a large pack.
 
 References:
     Benenati, R. F., Brosilow, C. B. (1962). Void fraction distribution in beds of spheres.
@@ -29,7 +36,12 @@ import numpy as np
 from ..container import half_extent, inset_area, is_round
 
 DEFAULT_WALL_BAND = 4.0
-"""Wall band excluded from the interior, in mean diameters (wall effect decays in ~4-5 d)."""
+"""Wall band excluded from the interior of a large pack, in mean diameters (the wall effect
+decays in ~4-5 d); the automatic band (:func:`auto_wall_band`) is at most this."""
+MIN_WALL_BAND = 1.0
+"""Smallest automatic wall band, mean diameters."""
+AUTO_BAND_SHARE = 0.25
+"""The automatic band is this share of the pack's smaller extent (width or height)."""
 _POLYGON = 256
 
 
@@ -127,22 +139,41 @@ def container_region(pack, top: float | None = None) -> Region:
     return _container_region(pack, 0.0, top)
 
 
-def interior_region(pack, wall_band: float = DEFAULT_WALL_BAND, top: float | None = None,
+def auto_wall_band(pack, top: float | None = None) -> float:
+    """The default wall band, mean diameters: :data:`AUTO_BAND_SHARE` of the pack's smaller
+    extent (container width, or height up to ``top``), within [:data:`MIN_WALL_BAND`,
+    :data:`DEFAULT_WALL_BAND`].
+
+    Args:
+        pack: the pack.
+        top: top surface height, m (default :func:`top_surface`).
+    """
+    d = mean_diameter(pack)
+    top = top_surface(pack) if top is None else float(top)
+    hx, hy = half_extent(pack.container)
+    extent = min(2 * min(hx, hy), top) / d
+    return float(min(DEFAULT_WALL_BAND, max(MIN_WALL_BAND, AUTO_BAND_SHARE * extent)))
+
+
+def interior_region(pack, wall_band: float | None = None, top: float | None = None,
                     floor_band: float | None = None, top_band: float | None = None) -> Region:
     """The interior: the container below the top minus bands next to walls, floor and top.
 
     Args:
         pack: the pack.
-        wall_band: band next to the side walls, in mean diameters (>= 0).
+        wall_band: band next to the side walls, in mean diameters (>= 0); None: the
+            automatic band (:func:`auto_wall_band`).
         top: top surface height, m (default :func:`top_surface`).
         floor_band, top_band: bands above the floor and below the top, in mean diameters
             (default: ``wall_band``).
 
     Raises:
-        ValueError: the bands leave no interior (names the band and the largest allowed).
+        ValueError: the bands leave no interior (says why, and the largest band allowed).
     """
     d = mean_diameter(pack)
     top = top_surface(pack) if top is None else float(top)
+    auto = wall_band is None
+    wall_band = auto_wall_band(pack, top) if auto else wall_band
     fb = wall_band if floor_band is None else floor_band
     tb = wall_band if top_band is None else top_band
     if min(wall_band, fb, tb) < 0:
@@ -152,10 +183,15 @@ def interior_region(pack, wall_band: float = DEFAULT_WALL_BAND, top: float | Non
     w = wall_band * d
     if z1 <= z0 or min(hx, hy) <= w:
         lim = min(min(hx, hy) / d, top / d / 2 if floor_band is None and top_band is None else math.inf)
+        size = (f"the pack is {2 * min(hx, hy) / d:.3g} mean diameters wide and {top / d:.3g} high "
+                f"(up to its top surface)")
+        if auto:
+            raise ValueError(f"no interior region: {size}, and even the smallest automatic band, "
+                             f"{MIN_WALL_BAND:g} mean diameter next to the walls, the floor and the top, "
+                             f"leaves nothing; give a wall band < {lim:.3g} or build a larger pack")
         raise ValueError(
-            f"wall_band = {wall_band!r} (floor_band {fb!r}, top_band {tb!r}) mean diameters leaves no "
-            f"interior in a container of half-width {min(hx, hy) / d:.3g} and pack height "
-            f"{top / d:.3g} mean diameters; use a band < {lim:.3g}")
+            f"no interior region: wall_band = {wall_band!r} (floor_band {fb!r}, top_band {tb!r}) mean diameters "
+            f"leaves nothing, {size}; use a band < {lim:.3g}")
     return _container_region(pack, z0, z1, w)
 
 
@@ -197,4 +233,4 @@ def top_surface(pack, threshold: float = 0.5, smoothing: float = 1.0) -> float:
     return float(top)
 
 
-__all__ = ["DEFAULT_WALL_BAND", "mean_diameter", "Region", "container_region", "interior_region", "top_surface"]
+__all__ = ["DEFAULT_WALL_BAND", "MIN_WALL_BAND", "AUTO_BAND_SHARE", "auto_wall_band", "mean_diameter", "Region", "container_region", "interior_region", "top_surface"]

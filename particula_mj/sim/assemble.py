@@ -19,7 +19,8 @@ import numpy as np
 from .. import __version__
 from ..container import inside_container
 from ..errors import RunFailed
-from ..grains.metrics import grain_metrics
+from ..grains.metrics import sphericity
+from ..grains.solid import collided_solid
 from ..pack import LidState, Pack
 from ..plan.population import Population
 from ..plan.presets import SolverOptions, resolve_solver
@@ -27,6 +28,7 @@ from ..scene import builder
 from ..spec import PackSpec, dumps
 from . import compaction
 from .cpu import CEMENTED, REMOVED, Simulation
+from .settled_model import settled_model_xml
 
 
 def new_pack_scene(spec: PackSpec, pop: Population):
@@ -55,8 +57,13 @@ def provenance(spec: PackSpec, opts: SolverOptions, backend: str, **extra) -> di
 
 
 def _shape_table(pop: Population) -> dict[str, np.ndarray]:
-    ms = [grain_metrics(g) for g in pop.shapes]
-    return {"area": np.array([m.area for m in ms]), "sphericity": np.array([m.sphericity for m in ms])}
+    """Per unit shape, the collided solid's area, sphericity, principal axes and unit-density
+    inertia (:func:`~particula_mj.grains.solid.collided_solid`)."""
+    solids = [collided_solid(g) for g in pop.shapes]
+    return {"area": np.array([s.area for s in solids]),
+            "sphericity": np.array([sphericity(s.volume, s.area) for s in solids]),
+            "principal_axes": np.array([s.principal_axes for s in solids]),
+            "inertia": np.array([s.inertia for s in solids])}
 
 
 def container_as_filled(spec: PackSpec, sim: Simulation, poses: np.ndarray) -> tuple:
@@ -88,8 +95,10 @@ def assemble_pack(spec: PackSpec, sim: Simulation, provenance: dict, lid: LidSta
         group=pop.group.copy(), group_names=pop.group_names, density=pop.density.copy(), volume=volume,
         area=table["area"][pop.shape_id] * pop.diameter ** 2, sphericity=table["sphericity"][pop.shape_id],
         equivalent_diameter=np.cbrt(6 * volume / math.pi), mass=pop.density * volume,
+        principal_axes=table["principal_axes"][pop.shape_id] * pop.diameter[:, None],
+        inertia=table["inertia"][pop.shape_id] * (pop.density * pop.diameter ** 5)[:, None, None],
         active=sim.status != REMOVED, cemented=sim.status == CEMENTED, contacts=contacts, container=container,
-        lid=lid, model_xml=sim.spec.to_xml(), provenance=provenance)
+        lid=lid, model_xml=settled_model_xml(sim), provenance=provenance)
 
 
 def check_pack(pack: Pack, radius: np.ndarray) -> dict:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import replace
 
 import numpy as np
 
@@ -24,6 +25,7 @@ from .assemble import finish_pack, new_pack_scene, provenance
 from .cpu import CEMENTED, Simulation
 from .deposit import Depositor, pile_top
 from .settle import Progress, report, run_until_rest, tick_steps
+from .settled_model import settle_for_reopening
 
 
 def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.random.Generator,
@@ -118,11 +120,16 @@ def build_pack(spec: PackSpec, progress: bool | str = False) -> Pack:
             lid_state, lid_diag = compaction.press(sim, spec.lid, bar)
             layers.append({"press": lid_diag})
             wall["press"] = time.perf_counter() - t
+        t = time.perf_counter()     # a state that a re-opened model keeps (sim.settled_model)
+        reopen = settle_for_reopening(sim)
+        if lid_state is not None:   # the lid where it ended
+            lid_state = replace(lid_state, height=compaction.lid_height(sim), force=compaction.lid_contacts(sim)[0])
+        wall["reopen"] = time.perf_counter() - t
     finally:
         bar.close()
     t = time.perf_counter()
-    prov = provenance(spec, opts, "cpu", layers=layers, steps=sim.timer.steps, simulated_time=float(sim.data.time),
-                      mujoco_warnings=dict(sim.warnings))
+    prov = provenance(spec, opts, "cpu", layers=layers, reopen=reopen, steps=sim.timer.steps,
+                      simulated_time=float(sim.data.time), mujoco_warnings=dict(sim.warnings))
     pack = finish_pack(spec, sim, prov, lid_state)
     wall["contacts"] = time.perf_counter() - t
     wall["mj_step"] = sim.timer.mujoco_s
