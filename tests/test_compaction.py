@@ -183,10 +183,11 @@ def _height_mode(height):
 
 def test_lid_height_mode_stops_at_the_height():
     """A height the pack can be pushed to: 120 spheres in a 5.5 cm box reach 4.86 cm once
-    shaken, and the lid is asked for 4.60 cm. It must press on grains (contacts, a force
-    below the cap) and stop at the height."""
+    shaken, and the lid is asked for 4.60 cm. It must press on grains (contacts that
+    penetrate, during the press; the pack's final lid force, after the re-opened model's
+    replay, may relax to 0) with at most the capped force, and stop at the height."""
     p, press = _height_mode(0.046)
-    assert press["contacts"] > 0 and p.lid.force > 0  # the lid pressed on the pile
+    assert press["contacts"] > 0 and press["max_penetration"] > 0  # the lid pressed on the pile
     assert press["height_reached"]
     assert p.lid.height == pytest.approx(0.046, abs=0.0002)
     assert p.lid.force <= 500.0 * p.lid.area * 1.01
