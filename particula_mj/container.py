@@ -19,6 +19,8 @@ import math
 import numpy as np
 
 KINDS = ("box", "cylinder")
+CYLINDER_SEGMENTS = 48
+"""Flat wall segments that simulate a cylinder (their inscribed circle is the nominal wall)."""
 
 
 def is_round(c) -> bool:
@@ -46,6 +48,17 @@ def footprint_widths(kind: str, x: float, y: float) -> tuple[float, float]:
         d = x if x == y else math.sqrt(x * y)
         return d, d
     return x, y
+
+
+def side_walls(c) -> tuple[np.ndarray, np.ndarray]:
+    """The side walls as simulated: outward unit normals (k, 3) of their inner faces and each
+    face's distance from the axis (k,), m; a box has 4, a cylinder ``CYLINDER_SEGMENTS``."""
+    if is_round(c):
+        a = 2 * np.pi * np.arange(CYLINDER_SEGMENTS) / CYLINDER_SEGMENTS
+        normals = np.stack([np.cos(a), np.sin(a), np.zeros_like(a)], axis=1)
+        return normals, np.full(len(a), c.size[0] / 2)
+    normals = np.array([[1.0, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0]])
+    return normals, np.array([c.size[0], c.size[0], c.size[1], c.size[1]]) / 2
 
 
 def footprint_size(c) -> tuple[float, float]:
@@ -290,7 +303,7 @@ def share_inside(c, pos: np.ndarray, radius: np.ndarray, inset: float, vertical:
     return vertical * slab_share(pos[:, 0], radius, -hx, hx) * slab_share(pos[:, 1], radius, -hy, hy)
 
 
-__all__ = ["KINDS", "is_round", "half_extent", "round_radius", "footprint_widths", "footprint_size", "footprint_area", "prism_volume", "inset_area",
+__all__ = ["KINDS", "CYLINDER_SEGMENTS", "is_round", "half_extent", "round_radius", "side_walls", "footprint_widths", "footprint_size", "footprint_area", "prism_volume", "inset_area",
            "lid_area", "slab_geom", "slab_mesh", "footprint_outline", "wall_boxes", "lattice_half_extent", "random_in_footprint", "uniform_in_volume",
            "pull_inside_side_walls", "enclosing_size", "inside_container", "escaped",
            "side_wall_gaps", "within_side_walls",

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from ..container import lid_area, slab_geom, wall_boxes
+from ..container import CYLINDER_SEGMENTS, lid_area, slab_geom, wall_boxes
 from ..pack import ContainerGeometry
 from ..plan.population import Population
 from ..plan.presets import SolverOptions, damping_ratio
@@ -34,8 +34,6 @@ from ..spec import Lid, Shaking
 GEOM = mujoco.mjtGeom
 _PRIMITIVE = {"sphere": GEOM.mjGEOM_SPHERE, "ellipsoid": GEOM.mjGEOM_ELLIPSOID,
               "box": GEOM.mjGEOM_BOX, "cylinder": GEOM.mjGEOM_CYLINDER}
-CYLINDER_SEGMENTS = 48
-"""Wall segments approximating a cylinder (its inscribed circle is the inner wall)."""
 LID_THICKNESS_FRACTION = 0.05
 LID_GAP_FRACTION = 0.01
 
