@@ -45,15 +45,19 @@ def test_mjx_jax_pour_gives_finite_summaries_and_grains_inside(tmp_path):
 
 
 @pytest.mark.parametrize("change, match", [
-    (dict(layers=(S.Layer(groups=(S.GrainGroup(size=S.SizeDistribution(kind="uniform", low=0.008, high=0.012)),)),)),
-     "size distribution 'uniform'.*backend 'cpu'"),
     (dict(layers=(S.Layer(cement=True),)), "cements.*backend 'cpu'"),
-    (dict(protocol="dense"), "protocol 'dense'.*backend 'cpu'"),
-    (dict(layers=(S.Layer(name="a"), S.Layer(name="b"))), "2 layers"),
+    (dict(layers=(S.Layer(disappear=True),)), "disappears.*backend 'cpu'"),
+    (dict(layers=(S.Layer(shake="during"),)), "shake = 'during'.*use 'after'"),
+    (dict(protocol="compacted", lid=S.Lid(mode="height", height=0.01)), "lid.mode = 'height'.*backend 'cpu'"),
 ])
 def test_unbatchable_specs_are_refused_with_a_reason(change, match):
     with pytest.raises(ValueError, match=match):
         mp.run_specs_mjx([tiny_spec(**change)], impl="jax")
+
+
+def test_plain_pour_planner_refuses_protocols_it_does_not_stage():
+    with pytest.raises(ValueError, match="plan_protocol_batch"):
+        mp.plan_batch([tiny_spec(protocol="dense")], "jax")
 
 
 def test_perlin_worlds_of_one_batch_share_the_first_specs_shape_library():

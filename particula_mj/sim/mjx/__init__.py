@@ -4,6 +4,7 @@
   budgets) and :class:`~.backend.MjxBatch`, the batched stepper;
 * :mod:`.staging`: grains staged on a lattice above the container and released on a schedule;
 * :mod:`.pour`: PackSpecs -> packs (``backend='mjx'`` of :mod:`particula_mj.sim.batch`);
+* :mod:`.stepper`, :mod:`.protocol`: the whole protocol (beds, shaking, lid) batched;
 * :mod:`.toy`: a tiny sphere/mesh box scene for tests and benchmarks.
 
 The names below are loaded on first use; ``backend``, ``staging`` and ``toy`` need only numpy,
@@ -21,7 +22,10 @@ _EXPORTS = {
     **dict.fromkeys(("BudgetOverflow", "SimulationDiverged"), "...errors"),
     **dict.fromkeys(("toy_sphere_box",), ".toy"),
     **dict.fromkeys(("pour_until_rest", "PourResult", "check_batchable", "group_specs", "plan_batch", "BatchPlan",
-                     "finish_packs", "run_specs_mjx"), ".pour"),
+                     "finish_packs", "run_specs_mjx", "is_plain_pour"), ".pour"),
+    **dict.fromkeys(("ProtocolStepper", "ChunkInputs", "Controls"), ".stepper"),
+    **dict.fromkeys(("run_protocol", "ProtocolResult", "plan_protocol_batch", "ProtocolPlan", "new_stepper",
+                     "finish_protocol_packs", "check_protocol_batchable"), ".protocol"),
 }
 __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
 __all__ = list(_EXPORTS)

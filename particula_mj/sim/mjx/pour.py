@@ -17,9 +17,9 @@ only by their seed (the realizations of one spec) become one MJX batch, one worl
    and the pack is assembled and checked exactly as the CPU pour's (``assemble_pack`` /
    ``check_pack``) and summarised with ``batch.summarize``.
 
-What does not batch is refused with a ValueError before anything runs: populations that
-differ in structure between realizations (non-constant size distributions, random shapes),
-several layers, cementing or disappearing layers, shaking and lids (use backend 'cpu').
+Specs with several beds, shaking or a lid run the whole protocol batched (:mod:`.protocol`);
+what does not batch (cementing or disappearing beds, shaking during a bed's release, a lid in
+height mode) is refused with a ValueError before anything runs (use backend 'cpu').
 
 The device side (:func:`pour_until_rest`) needs only numpy, mujoco and jax: the host side
 imports the rest of the package when it is called, so ``benchmarks/realizations.py`` can import
@@ -166,31 +166,25 @@ def _cpu_only(what: str) -> ValueError:
     return ValueError(f"backend 'mjx' cannot batch {what}; use backend 'cpu' (or 'dask') for such specs")
 
 
+def is_plain_pour(spec) -> bool:
+    """One loose bed without shaking or lid: the staged pour of :func:`pour_until_rest`."""
+    return (spec.protocol == "loose" and not spec.uses_lid and len(spec.layers) == 1
+            and spec.layers[0].shake == "none")
+
+
 def check_batchable(spec) -> None:
-    """Refuse a spec whose realizations cannot share one MJX model, or whose protocol does
-    not batch.
+    """Refuse a spec whose protocol does not batch (:func:`.protocol.check_protocol_batchable`).
+
+    Every other spec batches: a plain loose pour by :func:`pour_until_rest`, the rest (beds,
+    shaking, a lid) by :func:`.protocol.run_protocol`. Realizations share the grains (shapes
+    and sizes) of the batch's first spec.
 
     Raises:
         ValueError: names the reason and suggests backend 'cpu'.
     """
-    if spec.protocol != "loose":
-        raise _cpu_only(f"protocol '{spec.protocol}' (shaking{' and a lid' if spec.protocol == 'compacted' else ''}):"
-                        " only the 'loose' pour is expressed as a batched staged pour")
-    if spec.lid.enabled:
-        raise _cpu_only("a lid (lid.enabled = true)")
-    if len(spec.layers) != 1:
-        raise _cpu_only(f"{len(spec.layers)} layers: the staged pour releases one population in one column")
-    layer = spec.layers[0]
-    if layer.shake != "none":
-        raise _cpu_only(f"layer '{layer.name}' with shake = '{layer.shake}'")
-    if layer.cement or layer.disappear:
-        raise _cpu_only(f"layer '{layer.name}' that {'cements' if layer.cement else 'disappears'}")
-    for g in layer.groups:
-        where = f"layer '{layer.name}' group '{g.name}'"
-        if g.size.kind != "constant":
-            raise _cpu_only(
-                f"{where}: size distribution '{g.size.kind}' (every realization draws other diameters, so the "
-                "populations differ in structure and cannot share one MJX model; only 'constant' sizes batch)")
+    from .protocol import check_protocol_batchable
+
+    check_protocol_batchable(spec)
 
 
 def _group_key(spec) -> str:
@@ -264,6 +258,9 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
     specs = list(specs)
     for s in specs:
         check_batchable(s)
+        if not is_plain_pour(s):
+            raise ValueError("plan_batch stages one loose bed without shaking or lid; "
+                             "plan beds, shaking and lids with protocol.plan_protocol_batch")
     if len({_group_key(s) for s in specs}) != 1:
         raise ValueError("one MJX batch holds specs that differ only by their seed")
     spec = specs[0]
@@ -358,6 +355,9 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
         step = max_batch or len(group)
         for k in range(0, len(group), step):
             ids = group[k:k + step]
+            if not is_plain_pour(specs[ids[0]]):
+                _run_protocol_group(specs, ids, impl, chunk_time, budget, out_dir, wall_band, out)
+                continue
             t0 = time.perf_counter()
             plan = plan_batch([specs[i] for i in ids], impl)
             t_plan = time.perf_counter() - t0
@@ -385,3 +385,39 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
                     pack.save(path)
                 out[i] = summarize(pack, wall, wall_band, path)
     return out
+
+
+def _run_protocol_group(specs, ids, impl, chunk_time, budget, out_dir, wall_band, out) -> None:
+    """One batch of a spec with beds, shaking or a lid (:mod:`.protocol`); fills ``out``.
+
+    Raises:
+        LayerNotSettled: a world that failed or did not finish (its message).
+    """
+    from pathlib import Path
+
+    from ..batch import summarize
+    from .protocol import finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol
+
+    t0 = time.perf_counter()
+    plan = plan_protocol_batch([specs[i] for i in ids], impl)
+    stepper = new_stepper(plan, impl, chunk_time, budget)
+    t_plan = time.perf_counter() - t0
+    res = run_protocol(stepper, plan)
+    bad = [w for w in range(plan.nworld) if not res.done[w]]
+    if bad:
+        w = bad[0]
+        raise LayerNotSettled(f"MJX batch of {plan.nworld} world(s): {len(bad)} did not finish, e.g. world {w} (seed "
+                              f"{plan.specs[w].seed}): {res.worlds[w].get('failure')}; raise solver.max_layer_time "
+                              "or solver.settle_speed, or use backend 'cpu'")
+    t1 = time.perf_counter()
+    prov = {"mjx": {"impl": impl, "steps": res.steps, "simulated_time": res.sim_time,
+                    "chunk_steps": stepper.chunk_steps, "wall": res.wall, **res.diagnostics},
+            "steps": res.steps, "simulated_time": res.sim_time}
+    packs = finish_protocol_packs(plan, res, prov)
+    wall = (t_plan + res.wall["run"] + time.perf_counter() - t1) / plan.nworld
+    for i, pack in zip(ids, packs):
+        path = ""
+        if out_dir:
+            path = str(Path(out_dir) / f"{specs[i].name}_seed{specs[i].seed}.h5")
+            pack.save(path)
+        out[i] = summarize(pack, wall, wall_band, path)

@@ -1,0 +1,150 @@
+"""The whole protocol batched (sim/mjx/protocol.py, stepper.py): impl='jax' on the CPU, tiny.
+
+One batch (one JIT compile, ~1 min on 2 cores) runs two worlds of a 'compacted' spec with two
+beds, the first shaken after it is deposited: staged beds, per-world shaking, the lid, rest
+and freezing. The same code on MuJoCo Warp (impl='warp') is checked on the device
+(benchmarks/gpu/dense_check.py); the `gpu` test below runs it where CUDA is present.
+"""
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from particula_mj import spec as S
+from particula_mj.sim.batch import realization_specs
+from particula_mj.sim.mjx import protocol as mproto
+from particula_mj.sim.mjx.staging import grain_layout
+
+
+def spheres_spec(**kw):
+    grains = S.GrainGroup(friction=0.3, restitution=0.1)  # frictionless spheres slide on a flat floor for ever
+    base = dict(name="tiny", grain_count=8, seed=5, protocol="compacted",
+                layers=(S.Layer(name="a", proportion=0.5, groups=(grains,), rest_time=0.05, shake="after"),
+                        S.Layer(name="b", proportion=0.5, groups=(grains,), rest_time=0.05)),
+                shaking=S.Shaking(translational=True, rotational=True, amplitude=0.002, rotation=0.002,
+                                  duration=0.4, plateau_window=0.1),
+                lid=S.Lid(pressure=1000.0, press_time=1.0),
+                container=S.Container(size=(0.04, 0.04, 0.03), auto_size=False, friction=0.3),
+                solver=S.SolverSettings(timestep=0.002, max_layer_time=3.0, settle_speed=0.01))  # 8 spheres roll
+    base.update(kw)
+    return S.PackSpec(**base)
+
+
+@pytest.fixture(scope="module")
+def batch():
+    specs = realization_specs(spheres_spec(), 2)
+    plan = mproto.plan_protocol_batch(specs, "jax")
+    stepper = mproto.new_stepper(plan, "jax")
+    res = mproto.run_protocol(stepper, plan)
+    packs = mproto.finish_protocol_packs(plan, res)
+    return plan, stepper, res, packs
+
+
+def test_every_world_runs_the_spec_phases_in_order(batch):
+    plan, _, res, packs = batch
+    assert res.done.all()
+    for w in res.worlds:
+        names = [e[0] for e in w["events"]]
+        assert names == ["pour a", "shake a", "pour b", "shake", "press", "done"], names
+        times = [e[1] for e in w["events"]]
+        assert times == sorted(times)
+        for shake in w["shakes"]:
+            assert shake["reason"] in ("plateau", "duration")
+            assert shake["time"] <= plan.specs[0].shaking.duration + 0.06
+            assert shake["settle_time"] >= 0.1
+        assert w["lid"]["at_rest"]
+    # bed b is staged in its own column above bed a's, and released only once bed a rested
+    lay = grain_layout(plan.mjx_model)
+    z = plan.staged_qpos[:, lay.qposadr + 2]
+    layer = plan.pop.layer
+    assert (z[:, layer == 1].min(axis=1) > z[:, layer == 0].max(axis=1)).all()
+    assert (plan.beds[1].offset >= 0).all() and [b.name for b in plan.beds] == ["a", "b"]
+
+
+def test_packs_are_inside_supported_and_pressed_at_the_lid_force(batch):
+    plan, _, res, packs = batch
+    for p in packs:
+        hx, hy = p.container.size[0] / 2, p.container.size[1] / 2
+        r = p.bounding_radius()
+        assert (np.abs(p.position[:, 0]) + r <= hx + 2e-4).all()
+        assert (np.abs(p.position[:, 1]) + r <= hy + 2e-4).all()
+        assert (p.position[:, 2] - r >= -2e-4).all()
+        assert p.provenance["unsupported_grains"] == 0
+        assert p.provenance["max_penetration"] < 0.05 * p.scale.min()
+        # the lid presses with pressure x area (within 2 %), on top of the grains
+        target = plan.specs[0].lid.pressure * plan.layout.lid_area
+        assert p.lid.target_force == pytest.approx(target)
+        assert abs(p.lid.force - target) <= 0.02 * target
+        assert p.lid.height >= (p.position[:, 2] + r).max() - 0.05 * p.scale.min()
+    assert not np.allclose(packs[0].position, packs[1].position)
+
+
+def test_each_world_shakes_with_the_cpu_shakers_stream_from_its_own_seed(batch):
+    from particula_mj.plan.population import plan_population
+    from particula_mj.sim.protocol import new_pack_scene
+
+    plan = batch[0]
+    fresh = mproto.plan_protocol_batch(plan.specs, "jax")
+    for w, spec in enumerate(plan.specs):
+        _, _, _, cpu_shaker = new_pack_scene(spec, plan_population(spec))  # the CPU protocol's shaker
+        first = [cpu_shaker.random_target() for _ in range(3)]
+        assert np.allclose(first, [fresh.shakers[w].random_target() for _ in range(3)])
+    assert not np.allclose(fresh.shakers[0].random_target(), fresh.shakers[1].random_target())
+
+
+def test_container_frame_matches_mujoco_kinematics():
+    spec = spheres_spec()
+    plan = mproto.plan_protocol_batch([spec], "jax")
+    m = plan.mjx_model
+    d = mujoco.MjData(m)
+    ctl = mproto.Controls.of(m)
+    lay = grain_layout(m)
+    assert sorted(ctl.shake_kind) == ["rx", "ry", "x", "y", "z"]
+    rng = np.random.default_rng(0)
+    d.qpos[:] = plan.staged_qpos[0]
+    d.qpos[ctl.shake_qadr] = rng.uniform(-0.2, 0.2, len(ctl.shake_qadr))
+    mujoco.mj_kinematics(m, d)
+    b = m.body("container").id
+    want = (d.xpos[lay.body] - d.xpos[b]) @ d.xmat[b].reshape(3, 3)
+    assert np.allclose(mproto.container_frame(d.qpos, ctl, lay), want, atol=1e-12)
+
+
+def test_frozen_worlds_and_held_grains_do_not_move():
+    """One chunk with world 0 frozen and world 1's grains not yet released: nothing moves."""
+    spec = spheres_spec(protocol="loose", layers=(S.Layer(rest_time=0.05),), lid=S.Lid())
+    plan = mproto.plan_protocol_batch(realization_specs(spec, 2), "jax")
+    st = mproto.ProtocolStepper(plan.mjx_model, 2, impl="jax", segment_steps=5)
+    st.start(plan.staged_qpos)
+    n = st.layout.n
+    inp = mproto.ChunkInputs(plan.staged_qpos, np.full((2, n), 10**6, np.int32), np.array([True, False]),
+                             np.zeros((2, 2, 0)), np.full(2, 10**6, np.int32), np.zeros(2))
+    out = st.chunk(inp, plan.vcap)
+    assert np.allclose(out["qpos"], plan.staged_qpos, atol=1e-6)
+    assert out["max_speed"].max() == 0.0
+
+
+@pytest.mark.parametrize("change, match", [
+    (dict(layers=(S.Layer(cement=True),)), "cements"),
+    (dict(layers=(S.Layer(shake="both"),)), "shake = 'both'"),
+    (dict(lid=S.Lid(mode="height", height=0.02)), "lid.mode = 'height'"),
+])
+def test_what_does_not_batch_is_refused_with_a_reason(change, match):
+    with pytest.raises(ValueError, match=f"{match}.*backend 'cpu'"):
+        mproto.plan_protocol_batch([spheres_spec(**change)], "jax")
+
+
+@pytest.mark.gpu
+def test_warp_runs_the_compacted_protocol_on_a_gpu():
+    jax = pytest.importorskip("jax")
+    pytest.importorskip("warp")
+    if jax.devices()[0].platform != "gpu":
+        pytest.skip("needs CUDA (MuJoCo Warp)")
+    specs = realization_specs(spheres_spec(), 4)
+    plan = mproto.plan_protocol_batch(specs, "warp")
+    res = mproto.run_protocol(mproto.new_stepper(plan, "warp"), plan)
+    assert res.done.all()
+    target = specs[0].lid.pressure * plan.layout.lid_area
+    for p in mproto.finish_protocol_packs(plan, res):
+        assert abs(p.lid.force - target) <= 0.02 * target and math.isfinite(p.lid.height)
