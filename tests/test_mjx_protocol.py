@@ -27,7 +27,7 @@ def spheres_spec(**kw):
                                   duration=0.4, plateau_window=0.1),
                 lid=S.Lid(pressure=1000.0, press_time=1.0),
                 container=S.Container(size=(0.04, 0.04, 0.03), auto_size=False, friction=0.3),
-                solver=S.SolverSettings(timestep=0.002, max_layer_time=3.0, settle_speed=0.01))  # 8 spheres roll
+                solver=S.SolverSettings(timestep=0.002, max_layer_time=3.0, settle_speed=0.02))  # 8 spheres roll
     base.update(kw)
     return S.PackSpec(**base)
 

@@ -36,7 +36,7 @@ import mujoco
 import numpy as np
 
 from .backend import WarpBudget, check_mjx_compatible
-from .staging import GrainLayout, grain_layout, stage_pour
+from .staging import GrainLayout, grain_layout, stage_column
 from .stepper import NOT_YET, ChunkInputs, Controls, ProtocolStepper
 
 REST_CHUNKS = 2
@@ -386,8 +386,10 @@ class ProtocolPlan:
         return int(self.specs[0].seed)
 
 
-def plan_protocol_batch(specs, impl: str, spacing: float | None = None) -> ProtocolPlan:
-    """Build the scene of a batch of specs that differ only by seed and stage every world.
+def plan_protocol_batch(specs, impl: str, map=map) -> ProtocolPlan:
+    """Build the scene of a batch of specs that differ only by seed and stage every world
+    (:func:`~.staging.stage_column`, bed after bed; ``map`` maps the worlds' staging, e.g. a
+    process pool's).
 
     Raises:
         ValueError: a spec that does not batch, specs that differ by more than the seed, or
@@ -399,7 +401,7 @@ def plan_protocol_batch(specs, impl: str, spacing: float | None = None) -> Proto
     from ..cpu import Simulation
     from ..monitor import collision_volumes
     from ..protocol import new_pack_scene
-    from .pour import STAGING_SPACING, WALL_CLEARANCE, _footprint, _group_key
+    from .pour import WALL_CLEARANCE, _footprint, _group_key
 
     specs = list(specs)
     for s in specs:
@@ -430,7 +432,6 @@ def plan_protocol_batch(specs, impl: str, spacing: float | None = None) -> Proto
     d_max = float(2 * pop.radius.max())
     half = _footprint(pop.container, WALL_CLEARANCE * d_max)
     drop = opts.drop_height * float(pop.diameter.mean())
-    spacing = STAGING_SPACING if spacing is None else spacing
     qpos = np.tile(np.asarray(model.qpos0, float), (len(specs), 1))
     beds, z = [], float(pop.container.size[2])
     vcap = math.inf
@@ -440,17 +441,13 @@ def plan_protocol_batch(specs, impl: str, spacing: float | None = None) -> Proto
             continue
         sub = replace(lay, body=lay.body[grains], qposadr=lay.qposadr[grains], dofadr=lay.dofadr[grains],
                       rbound=lay.rbound[grains])
-        offsets = []
-        for w, s in enumerate(specs):
-            st = stage_pour(model, int(s.seed), 1, half_extent=half, z_start=z, drop_height=drop,
-                               rate=opts.deposition_rate, spacing=spacing, first_world=b, layout=sub)
-            cols = sub.qposadr[:, None] + np.arange(7)
-            qpos[w, cols] = st.qpos[0, cols]
-            offsets.append(st.schedule.release_step[0])
+        st = stage_column(model, [int(x.seed) for x in specs], half_extent=half, z_start=z, drop_height=drop,
+                          stream=b, layout=sub, map=map)
+        cols = sub.qposadr[:, None] + np.arange(7)
+        qpos[:, cols] = st.qpos[:, cols]
         vcap = st.schedule.max_fall_speed
-        fall = (st.top / vcap) if math.isfinite(vcap) else math.sqrt(2 * st.top / max(-float(model.opt.gravity[2]),
-                                                                                         1e-9))
-        beds.append(Bed(grains, np.stack(offsets).astype(np.int64),
+        fall = z / vcap  # the last grain's fall from the column's bottom to the floor, at most
+        beds.append(Bed(grains, st.schedule.release_step.astype(np.int64),
                                int(math.ceil(1.2 * fall / opts.timestep)), float(layer.rest_time),
                                layer.shake == "after", layer.name))
         z = st.top
@@ -481,13 +478,18 @@ def new_stepper(plan: ProtocolPlan, impl: str, chunk_time: float = 0.05,
                                   budget=budget)
 
 
-def finish_protocol_packs(plan: ProtocolPlan, result: ProtocolResult, provenance: dict | None = None) -> list:
+def finish_protocol_packs(plan: ProtocolPlan, result: ProtocolResult, provenance: dict | None = None,
+                          strict: bool = True) -> list:
     """One Pack per finished world (None for a world that failed), assembled and checked as
     the CPU protocol's: contacts by a CPU ``mj_forward`` (float64, every grain awake, the
     lid's force applied), the lid's final height and the vertical force on it.
 
+    Args:
+        strict: raise when a finished world's pack fails its checks; False: that world's
+            pack is None and the reason goes to ``result.worlds[w]['failure']``.
+
     Raises:
-        RuntimeError: a grain of a finished world ended outside the container.
+        RunFailed: a grain of a finished world ended outside the container (``strict``).
     """
     from ... import __version__
     from ...pack import LidState
@@ -514,6 +516,12 @@ def finish_protocol_packs(plan: ProtocolPlan, result: ProtocolResult, provenance
                 "batch_size": plan.nworld, "library_seed": plan.library_seed, "protocol": spec.protocol,
                 "phases": result.worlds[w], **(provenance or {})}
         pack = assemble_pack(spec, sim, prov, lid)
-        prov.update(check_pack(pack, plan.pop.radius))
+        try:
+            prov.update(check_pack(pack, plan.pop.radius))
+        except RuntimeError as e:
+            if strict:
+                raise
+            result.worlds[w]["failure"] = str(e)
+            pack = None
         packs.append(pack)
     return packs

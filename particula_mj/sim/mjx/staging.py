@@ -238,6 +238,96 @@ def stage_pour(model: mujoco.MjModel, seed: int, nworld: int, *, half_extent: tu
     return StagedPour(qpos, qvel, ReleaseSchedule(release, vcap), cell, (nx, ny, nz), float(z_start + nz * cell))
 
 
+def ballistic_column(radius: np.ndarray, half_extent: tuple[float, float], z_start: float,
+                     rng: np.random.Generator, candidates: int = 8) -> np.ndarray:
+    """(n, 3) centres of spheres of ``radius`` (n,) dropped one by one, in a random order, onto
+    a column above ``z_start`` (ballistic deposition): of ``candidates`` random x-y positions
+    inside the footprint, each sphere takes the one where it rests lowest, touching no other."""
+    r = np.asarray(radius, float)
+    n = len(r)
+    hx, hy = float(half_extent[0]), float(half_extent[1])
+    pos = np.zeros((n, 3))
+    done = np.zeros(n, bool)
+    for g in rng.permutation(n):
+        rg = r[g]
+        xy = np.stack([rng.uniform(-hx + rg, hx - rg, candidates), rng.uniform(-hy + rg, hy - rg, candidates)], 1)
+        z = np.full(candidates, z_start + rg)
+        if done.any():
+            other, reach2 = pos[done], (rg + r[done]) ** 2
+            h2 = ((xy[:, None, :] - other[None, :, :2]) ** 2).sum(-1)                 # (candidates, k)
+            lift = np.where(h2 < reach2, other[:, 2] + np.sqrt(np.maximum(reach2 - h2, 0.0)), -np.inf)
+            z = np.maximum(z, lift.max(axis=1))
+        best = int(np.argmin(z))
+        pos[g] = (xy[best, 0], xy[best, 1], z[best])
+        done[g] = True
+    return pos
+
+
+def _column_world(task) -> tuple[np.ndarray, np.ndarray]:
+    """One world of :func:`stage_column` (a module-level function: it may run in a process pool)."""
+    radius, half_extent, z_start, seed, stream, candidates = task
+    rng = world_rngs(seed, 1, stream)[0]
+    pos = ballistic_column(radius, half_extent, z_start, rng, candidates)
+    return pos, _random_quaternions(rng, len(radius))
+
+
+def stage_column(model: mujoco.MjModel, seeds, *, half_extent: tuple[float, float], z_start: float,
+                 drop_height: float, candidates: int = 8, stream: int = 0, layout: GrainLayout | None = None,
+                 map=map) -> StagedPour:
+    """Stage grains of any sizes in a dense random column above the container, one world a seed.
+
+    A lattice (:func:`stage_pour`) sizes every cell by the largest grain, so a wide size
+    distribution makes a column far taller than the pack (2500 log-normal grains of 0.3-3
+    mean diameters: 6.2 m, against 0.57 m here). Here each grain's bounding sphere is dropped
+    onto the column built so far (:func:`ballistic_column`), and the column then falls as a
+    whole at the fall-speed cap ``v = sqrt(2 g drop_height)``: a grain is released once the
+    column has fallen to it (``(z - r - z_start) / v``), so no two grains touch in flight and
+    they reach the pile in the order of their height, at the landing speed of a CPU-pour grain.
+    Orientations are uniformly random.
+
+    Args:
+        model: compiled model (grains: free-joint bodies).
+        seeds: (B,) one seed a world; world i draws from :func:`world_rngs` (seeds[i], stream).
+        half_extent: (hx, hy) half sizes of the footprint the grains stay inside, m.
+        z_start: z of the column's bottom, m.
+        drop_height: h of the fall-speed cap, m (> 0).
+        candidates: x-y positions tried a grain.
+        stream: which of the seed's streams (e.g. the bed's index).
+        layout: the grains to stage (default every grain, :func:`grain_layout`).
+        map: a map function for the worlds (e.g. a process pool's ``map``).
+
+    Returns:
+        The staged pour (``cell``: mean bounding diameter; ``grid``: (0, 0, 0)).
+
+    Raises:
+        ValueError: a footprint smaller than the largest grain, or ``drop_height`` <= 0.
+    """
+    layout = layout or grain_layout(model)
+    seeds = [int(x) for x in seeds]
+    n, nworld = layout.n, len(seeds)
+    if not drop_height or drop_height <= 0:
+        raise ValueError(f"drop_height = {drop_height!r}: must be > 0 m (the column falls at sqrt(2 g h))")
+    r = np.asarray(layout.rbound, float)
+    half = (float(half_extent[0]), float(half_extent[1]))
+    if n and min(half) <= r.max():
+        raise ValueError(f"half_extent = {tuple(half_extent)!r}: smaller than the largest grain ({r.max():.4g} m)")
+    gz = -float(model.opt.gravity[2]) or 9.81
+    vcap = math.sqrt(2 * gz * drop_height)
+    dt = float(model.opt.timestep)
+    qpos = np.tile(np.asarray(model.qpos0, float), (nworld, 1))
+    release = np.zeros((nworld, n), np.int32)
+    top = float(z_start)
+    worlds = map(_column_world, [(r, half, float(z_start), sd, stream, candidates) for sd in seeds])
+    for w, (pos, quat) in enumerate(worlds):
+        qpos[w, layout.qposadr[:, None] + np.arange(3)] = pos
+        qpos[w, layout.qposadr[:, None] + np.arange(3, 7)] = quat
+        release[w] = np.round((pos[:, 2] - r - z_start) / vcap / dt).astype(np.int32)
+        if n:
+            top = max(top, float((pos[:, 2] + r).max()))
+    cell = float(2 * r.mean()) if n else 0.0
+    return StagedPour(qpos, np.zeros((nworld, model.nv)), ReleaseSchedule(release, vcap), cell, (0, 0, 0), top)
+
+
 def grain_poses(qpos: np.ndarray, layout: GrainLayout) -> tuple[np.ndarray, np.ndarray]:
     """Split a batch of qpos into grain positions and orientations.
 

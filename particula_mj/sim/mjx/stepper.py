@@ -109,22 +109,29 @@ class ProtocolStepper(MjxBatch):
         lid_ramp_steps: steps over which the lid force rises.
         lid_hold_damping: fraction of the lid's damping kept once the force is applied.
         budget: impl='warp' budgets (default :func:`~.backend.warp_budget`).
+        model_argument: pass the device model to the jitted chunk as an argument (True) rather
+            than closing over it, which would embed its arrays in the program as constants.
     """
 
     def __init__(self, model: mujoco.MjModel, nworld: int, *, impl: str = "warp", segment_steps: int = 50,
                  segments: int = 1, lid_ramp_steps: int = 200, lid_hold_damping: float = 0.1,
-                 budget: WarpBudget | None = None):
+                 budget: WarpBudget | None = None, model_argument: bool = True):
         super().__init__(model, nworld, impl=impl, chunk_steps=int(segment_steps) * int(segments), budget=budget)
         jax = self._jax
         self.segment_steps, self.segments = int(segment_steps), int(segments)
         self.controls = Controls.of(model)
         self.lid_ramp_steps, self.lid_hold_damping = int(max(1, lid_ramp_steps)), float(lid_hold_damping)
-        self._chunk = jax.jit(jax.vmap(self._protocol_chunk, in_axes=(0, 0, 0, 0, 0, 0, 0, None, None)),
-                              donate_argnums=(0,))
+        self.model_argument = bool(model_argument)
+        vm = jax.vmap(self._protocol_chunk, in_axes=(None, 0, 0, 0, 0, 0, 0, 0, None, None))
+        if self.model_argument:
+            self._chunk = jax.jit(vm, donate_argnums=(1,))
+        else:
+            mx = self.mx
+            self._chunk = jax.jit(lambda _, *a: vm(mx, *a), donate_argnums=(1,), static_argnums=(0,))
         self.data = None
         self.step = 0
 
-    def _protocol_chunk(self, d, hold, release, frozen, targets, lid_start, lid_force, vcap, k0):
+    def _protocol_chunk(self, mx, d, hold, release, frozen, targets, lid_start, lid_force, vcap, k0):
         jnp, lax = self._jax.numpy, self._jax.lax
         lay, c = self.layout, self.controls
         q_grain, v_grain = jnp.asarray(lay.q_grain), jnp.asarray(lay.v_grain)
@@ -154,7 +161,7 @@ class ProtocolStepper(MjxBatch):
                 v = d.qvel[c.lid_vadr]
                 u = -lid_force * jnp.clip(f, 0.0, 1.0) + kv_max * (1.0 - fade) * v
                 d = d.replace(ctrl=d.ctrl.at[c.lid_act].set(jnp.where(pressing, u, 0.0)))
-            d = self._mjx.step(self.mx, d)
+            d = self._mjx.step(mx, d)
             released = (k + 1 >= release) & ~frozen                     # (n,)
             padded = jnp.concatenate([released, ~frozen[None]])        # non-grain entries: frozen only
             keep_q = padded[q_grain]
@@ -211,7 +218,7 @@ class ProtocolStepper(MjxBatch):
         args = (jnp.asarray(inp.hold, dtype), jnp.asarray(inp.release, jnp.int32), jnp.asarray(inp.frozen, bool),
                 jnp.asarray(targets, dtype), jnp.asarray(inp.lid_start, jnp.int32), jnp.asarray(inp.lid_force, dtype),
                 jnp.asarray(vcap, dtype), jnp.asarray(self.step, jnp.int32))
-        self.data, stats = self._chunk(self.data, *args)
+        self.data, stats = self._chunk(self.mx if self.model_argument else None, self.data, *args)
         stats = self._jax.tree.map(np.asarray, stats)
         self.step += self.chunk_steps
         self._check(stats, self.step)

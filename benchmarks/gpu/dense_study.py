@@ -1,0 +1,529 @@
+"""The paper's headline study on one GPU, its backend check and its throughput (issue 17).
+
+Al Ibrahim et al. (2019, Figs. 14 and 16): dense (shaken), frictionless packs of 2500 Perlin
+grains (frequency 3, octaves 3, lacunarity 0.5, persistence 0.5; density 2650 kg/m^3;
+restitution 0.1; shaken translationally and rotationally at 0.0002 x the container size),
+porosity against Perlin amplitude, monodisperse and log-normal. Each (size, amplitude) is one
+MJX batch of B realizations (backend 'mjx' semantics: the batch's worlds share the grains of
+its first spec), the whole protocol batched (sim/mjx/protocol.py).
+
+Modes (several may be given; each writes under --out and prints a table last):
+
+  --check         backend agreement: 16 realizations of a 500-grain dense frictionless Perlin
+                  pack (amplitude 0.3) and of a 500-sphere compacted pack, on backend 'mjx'
+                  (this device) and backend 'cpu' (a process pool on this host, run at the
+                  same time); interior porosity, coordination, lid force.
+  --study         the sweep, resumable: every finished (size, amplitude) unit is appended to
+                  study.csv (one row a realization) and skipped when the script runs again
+                  with the same --out (or --resume CSV); units are started only while the
+                  time budget allows.
+  --throughput B  full protocols of the 2500-grain monodisperse pack (amplitude 0.3) at batch
+                  sizes B (e.g. 64 256); realizations per hour with compile time apart.
+  --cpu-rate S    the 16-core pool, beside the GPU work: 16 CPU build_pack processes of that
+                  pack for S seconds of wall time; simulated seconds per wall second (the pack
+                  does not finish in that time).
+
+Run on the device (PYTHONPATH=/tmp/site, see docs/mjx.md "Running on a GPU"), e.g.
+
+    python3 benchmarks/gpu/dense_study.py --check --study --budget-s 500 --out $OUT
+
+`--quick` shrinks everything (N = 30, B = 2, two amplitudes) to check the script on a CPU
+(impl='warp' when warp-lang is importable, else 'jax').
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+
+from particula_mj import spec as S  # noqa: E402
+
+AMPLITUDES = (0.0, 0.2, 0.4, 1.0, 0.1, 0.3, 0.6, 0.8)
+"""Study amplitudes in the order they are run (the curve's shape first, then the rest)."""
+KINDS = ("monodisperse", "lognormal")
+D = 0.01
+"""Mean grain diameter, m."""
+LOGNORMAL = dict(mean=D, std=0.5 * D, min_diameter=0.3 * D, max_diameter=3.0 * D)
+"""The paper's PDFLogNorm_mean_1_std_0.5 (a log-normal of the diameter itself, mean 1, std 0.5
+mean diameters), truncated at 0.3 and 3 mean diameters (1.2 % and 0.5 % of the grains by
+number lie outside)."""
+WALL_BAND = 2.0
+"""Interior region: this many mean diameters from walls, floor and top (summaries)."""
+FIELDS = ("kind", "amplitude", "grains", "world", "seed", "library_seed", "batch", "preset", "timestep", "iterations",
+          "max_hull_vertices", "status", "porosity_bulk", "porosity_interior", "coordination", "max_pen_over_d",
+          "unsupported", "sim_time_done", "shake_time", "shake_reason", "final_max_speed", "final_mean_speed",
+          "lid_force", "lid_target", "batch_wall_s", "batch_compile_s", "batch_steps", "failure")
+
+
+def paper_spec(kind: str, amplitude: float, n: int, *, preset: str, protocol: str = "dense", seed: int = 2019,
+               shape: str = "perlin") -> S.PackSpec:
+    """The paper's pack: frictionless grains, dense (or compacted), in an auto-sized box."""
+    size = S.SizeDistribution(kind="constant", diameter=D) if kind == "monodisperse" else \
+        S.SizeDistribution(kind="lognormal", **LOGNORMAL)
+    grain = S.GrainShape(kind="perlin", amplitude=amplitude, frequency=3.0, octaves=3, lacunarity=0.5,
+                         persistence=0.5, subdivisions=3, unique_shapes=32) if shape == "perlin" else S.GrainShape()
+    group = S.GrainGroup(name="grains", shape=grain, size=size, density=2650.0, friction=0.0, restitution=0.1)
+    return S.PackSpec(name=f"{kind}_{shape}_{amplitude:g}", grain_count=n, seed=seed, protocol=protocol,
+                      layers=(S.Layer(groups=(group,), rest_time=0.1),),
+                      shaking=S.Shaking(translational=True, rotational=True, amplitude=0.0002, rotation=0.0002),
+                      lid=S.Lid(pressure=1000.0),
+                      solver=S.SolverSettings(preset=preset),
+                      container=S.Container(kind="box", size=(1.0, 1.0, 1.0), auto_size=True, friction=0.0))
+
+
+def default_impl() -> str:
+    try:
+        import warp  # noqa: F401
+
+        return "warp"
+    except ImportError:
+        return "jax"
+
+
+def ci95(x) -> tuple[float, float, int]:
+    """(mean, 95 % half-width (Student t), count) of the finite values."""
+    from scipy import stats
+
+    x = np.asarray([v for v in x if v is not None and math.isfinite(v)], float)
+    if len(x) == 0:
+        return math.nan, math.nan, 0
+    if len(x) == 1:
+        return float(x[0]), math.nan, 1
+    return float(x.mean()), float(stats.t.ppf(0.975, len(x) - 1) * x.std(ddof=1) / math.sqrt(len(x))), len(x)
+
+
+# --- one MJX batch of the protocol ---------------------------------------------------------
+
+def summarize_pack(pack) -> dict:
+    """Porosity and coordination of one pack; ``pack`` may be the path of a saved pack (a
+    worker process loads it: packs do not pickle), which is then deleted."""
+    from particula_mj.pack import Pack
+    from particula_mj.sim.batch import summarize
+
+    if isinstance(pack, str):
+        path, pack = pack, Pack.load(pack)
+        os.unlink(path)
+
+    s = summarize(pack, 0.0, WALL_BAND)
+    return {"porosity_bulk": s.porosity_bulk, "porosity_interior": s.porosity_interior,
+            "coordination": s.coordination_mean, "max_pen_over_d": s.max_penetration_over_d,
+            "unsupported": pack.provenance.get("unsupported_grains"),
+            "lid_force": pack.lid.force if pack.lid is not None else math.nan,
+            "lid_target": pack.lid.target_force if pack.lid is not None else math.nan}
+
+
+def submit_summaries(pool, packs, folder: Path) -> list:
+    """Save each pack under ``folder`` and summarise it in ``pool`` (None for a failed world)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    jobs = []
+    for k, p in enumerate(packs):
+        if p is None:
+            jobs.append(None)
+            continue
+        path = folder / f"pack_{time.time_ns()}_{k}.h5"
+        p.save(str(path))
+        jobs.append(pool.submit(summarize_pack, str(path)))
+    return jobs
+
+
+def run_batch(spec: S.PackSpec, nworld: int, impl: str, max_time: float, log=print, pool=None):
+    """Plan, run and finish one batch.
+
+    Returns:
+        (per-world rows without summaries, packs (None: failed), batch info, final qpos (B, nq)).
+    """
+    from particula_mj.sim.batch import realization_specs
+    from particula_mj.sim.mjx.protocol import finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol
+
+    t0 = time.perf_counter()
+    specs = realization_specs(spec, nworld)
+    # large batches stage their worlds in the pool (ballistic columns: ~1 s a world of 2500 grains)
+    plan = plan_protocol_batch(specs, impl, map=pool.map if pool is not None and nworld >= 32 else map)
+    stepper = new_stepper(plan, impl)
+    t_plan = time.perf_counter() - t0
+    chunk_wall = []
+    last = [time.perf_counter()]
+
+    def on_chunk(step, stats, phase):
+        now = time.perf_counter()
+        chunk_wall.append(now - last[0])
+        last[0] = now
+
+    res = run_protocol(stepper, plan, max_time=max_time, on_chunk=on_chunk)
+    t1 = time.perf_counter()
+    packs = finish_protocol_packs(plan, res, {"mjx": {"impl": impl, "steps": res.steps}}, strict=False)
+    t_finish = time.perf_counter() - t1
+    steady = float(np.median(chunk_wall[1:])) if len(chunk_wall) > 1 else math.nan
+    compile_s = chunk_wall[0] - steady if chunk_wall else math.nan
+    info = {"name": spec.name, "B": nworld, "impl": impl, "grains": plan.pop.n, "steps": res.steps,
+            "sim_time": res.sim_time, "plan_s": t_plan, "run_s": res.wall["run"], "host_s": res.wall["host"],
+            "first_chunk_s": chunk_wall[0] if chunk_wall else math.nan, "steady_chunk_s": steady,
+            "compile_s": compile_s, "run_wo_compile_s": res.wall["run"] - compile_s, "finish_s": t_finish,
+            "chunk_steps": stepper.chunk_steps, "timestep": plan.opts.timestep, "iterations": plan.opts.iterations,
+            "peak_nacon": res.diagnostics["peak_nacon"], "naconmax": stepper.budget.naconmax if stepper.budget else None,
+            "peak_nefc": res.diagnostics["peak_nefc"], "njmax": stepper.budget.njmax if stepper.budget else None,
+            "done": int(res.done.sum()), "container": list(plan.pop.container.size),
+            "world_steps_per_s": nworld * stepper.chunk_steps / steady if steady > 0 else math.nan}
+    shape = spec.layers[0].groups[0].shape
+    rows = []
+    for w, (s, pack) in enumerate(zip(specs, packs)):
+        ev = res.worlds[w]["events"]
+        done_t = next((e[1] for e in ev if e[0] == "done"), math.nan)
+        shakes = res.worlds[w].get("shakes", [])
+        rows.append({"world": w, "seed": s.seed, "library_seed": plan.library_seed, "batch": nworld,
+                     "preset": spec.solver.preset, "timestep": plan.opts.timestep, "iterations": plan.opts.iterations,
+                     "max_hull_vertices": shape.max_hull_vertices, "grains": plan.pop.n,
+                     "status": "ok" if pack is not None else res.worlds[w]["phase"],
+                     "sim_time_done": done_t, "shake_time": shakes[-1]["time"] if shakes else math.nan,
+                     "shake_reason": shakes[-1]["reason"] if shakes else "",
+                     "final_max_speed": ev[-1][2] if ev else math.nan, "final_mean_speed": ev[-1][3] if ev else math.nan,
+                     "batch_wall_s": res.wall["run"], "batch_compile_s": compile_s, "batch_steps": res.steps,
+                     "failure": res.worlds[w].get("failure", "")})
+    log(f"  {spec.name} B={nworld}: {info['done']}/{nworld} done, {res.steps} steps ({res.sim_time:.2f} s), run "
+        f"{res.wall['run']:.1f} s (compile ~{compile_s:.1f} s), {info['world_steps_per_s']:.0f} world-steps/s, "
+        f"peak contacts {info['peak_nacon']} of {info['naconmax']}")
+    return rows, packs, info, res.qpos
+
+
+# --- the study -----------------------------------------------------------------------------
+
+def read_rows(path: Path) -> list[dict]:
+    if not path.is_file():
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def append_rows(path: Path, rows: list[dict]) -> None:
+    new = not path.is_file()
+    with open(path, "a", newline="") as f:
+        w = csv.DictWriter(f, FIELDS, extrasaction="ignore")
+        if new:
+            w.writeheader()
+        w.writerows(rows)
+
+
+class Pending:
+    """Rows waiting for their packs' summaries (worker processes); written to ``path`` once
+    complete, or, at the end, without them (status 'gpu_only': the unit's final poses are in
+    qpos/, so its summaries can be made later with --summarize-qpos)."""
+
+    def __init__(self, path: Path):
+        self.path, self.items = path, []
+
+    def add(self, rows: list[dict], jobs: list) -> None:
+        self.items.append((rows, jobs))
+        self.flush()
+
+    def flush(self, wait_until: float | None = None) -> None:
+        keep = []
+        for rows, jobs in self.items:
+            if wait_until is not None:
+                for j in jobs:
+                    if j is not None and not j.done():
+                        try:
+                            j.result(timeout=max(0.0, wait_until - time.time()))
+                        except Exception:  # noqa: BLE001 - a timeout or a failed summary
+                            pass
+            if all(j is None or j.done() for j in jobs) or wait_until is not None:
+                for r, j in zip(rows, jobs):
+                    if j is not None and j.done() and j.exception() is None:
+                        r.update(j.result())
+                    elif j is not None and r["status"] == "ok":
+                        r["status"] = "gpu_only"
+                append_rows(self.path, rows)
+            else:
+                keep.append((rows, jobs))
+        self.items = keep
+
+
+def study(out: Path, args, pool, log, pending: Pending) -> None:
+    """Run the study's units that are not in study.csv yet, while the budget lasts (summaries
+    are made in ``pool`` while the GPU runs the next unit)."""
+    path = out / "study.csv"
+    rows = read_rows(path)
+    if args.resume and Path(args.resume).is_file() and not rows:
+        rows = read_rows(Path(args.resume))
+        if rows:
+            append_rows(path, rows)
+    done = {(r["kind"], float(r["amplitude"])) for r in rows}
+    units = [(k, a) for a in args.amplitudes for k in args.kinds if (k, a) not in done]
+    cost: dict[str, float] = {}
+    for kind, amp in units:
+        left = args.deadline - time.time()
+        need = cost.get(kind, args.first_unit_s)
+        if need > left:
+            log(f"  skip {kind} {amp}: ~{need:.0f} s needed, {left:.0f} s left (run again to resume)")
+            continue
+        t = time.perf_counter()
+        spec = paper_spec(kind, amp, args.grains, preset=args.preset)
+        try:
+            batch_rows, packs, info, qpos = run_batch(spec, args.realizations, args.impl, args.max_time, log)
+        except Exception as e:  # noqa: BLE001 - one unit's failure is reported, the sweep goes on
+            log(f"  {kind} {amp}: {type(e).__name__}: {e}")
+            with open(out / "study_batches.jsonl", "a") as f:
+                f.write(json.dumps({"kind": kind, "amplitude": amp, "error": f"{type(e).__name__}: {e}"}) + "\n")
+            continue
+        np.savez_compressed(out / "qpos" / f"{kind}_{amp:g}.npz", qpos=qpos.astype(np.float32))
+        with open(out / "study_batches.jsonl", "a") as f:
+            f.write(json.dumps(dict(info, kind=kind, amplitude=amp)) + "\n")
+        for r in batch_rows:
+            r.update(kind=kind, amplitude=amp)
+        pending.add(batch_rows, submit_summaries(pool, packs, out / "packs"))
+        cost[kind] = time.perf_counter() - t
+
+
+def write_study_table(out: Path, log) -> None:
+    table = study_table(read_rows(out / "study.csv"))
+    (out / "study.txt").write_text(table + "\n")
+    log(table)
+
+
+def study_table(rows: list[dict]) -> str:
+    lines = ["| size | amplitude | n ok / run | interior porosity (95 % CI) | bulk porosity | coordination | "
+             "simulated s | batch wall s |", "|---|---:|---:|---|---|---|---:|---:|"]
+    keys = sorted({(r["kind"], float(r["amplitude"])) for r in rows})
+    for kind, amp in keys:
+        sel = [r for r in rows if r["kind"] == kind and float(r["amplitude"]) == amp]
+        ok = [r for r in sel if r["status"] == "ok"]
+        f = lambda k: [float(r[k]) for r in ok if r.get(k) not in (None, "")]  # noqa: E731
+        pi, pb, co = ci95(f("porosity_interior")), ci95(f("porosity_bulk")), ci95(f("coordination"))
+        lines.append(f"| {kind} | {amp:g} | {len(ok)} / {len(sel)} | {pi[0]:.4f} +- {pi[1]:.4f} | {pb[0]:.4f} +- "
+                     f"{pb[1]:.4f} | {co[0]:.2f} +- {co[1]:.2f} | {np.nanmedian(f('sim_time_done')):.2f} | "
+                     f"{float(sel[0]['batch_wall_s']):.0f} |")
+    return "\n".join(lines)
+
+
+# --- the backend check ---------------------------------------------------------------------
+
+def cpu_pack(spec) -> dict:
+    """Build one pack on backend 'cpu' (worker) and summarise it."""
+    from particula_mj.sim.protocol import build_pack
+
+    t = time.perf_counter()
+    try:
+        pack = build_pack(spec)
+    except Exception as e:  # noqa: BLE001 - reported as a failed realization
+        return {"seed": spec.seed, "status": type(e).__name__, "failure": str(e)[:300], "wall_s": time.perf_counter() - t}
+    row = summarize_pack(pack)
+    row.update(seed=spec.seed, status="ok", wall_s=time.perf_counter() - t,
+               sim_time=pack.provenance.get("simulated_time"))
+    return row
+
+
+def check(out: Path, args, pool, log):
+    """Both check packs on 'mjx' (here) and 'cpu' (pool, submitted first so they overlap).
+
+    Returns:
+        A function that waits for the summaries and the CPU packs and writes check.json/txt.
+    """
+    from particula_mj.sim.batch import realization_specs
+
+    cases = {"perlin_dense": paper_spec("monodisperse", 0.3, args.check_grains, preset=args.preset),
+             "sphere_compacted": paper_spec("monodisperse", 0.0, args.check_grains, preset=args.preset,
+                                            protocol="compacted", shape="sphere")}
+    t0 = time.perf_counter()
+    cpu_jobs = {name: [pool.submit(cpu_pack, s) for s in realization_specs(spec, args.check_realizations)]
+                for name, spec in cases.items()} if not args.no_cpu else {}
+    result, waiting = {}, []
+    for name, spec in cases.items():
+        rows, packs, info, _ = run_batch(spec, args.check_realizations, args.impl, args.max_time, log)
+        waiting.append((name, rows, submit_summaries(pool, packs, out / "packs")))
+        result[name] = {"mjx": rows, "mjx_batch": info, "spec": S.dumps(spec)}
+
+    def finish() -> None:
+        for name, rows, jobs in waiting:
+            for r, j in zip(rows, jobs):
+                if j is not None:
+                    r.update(j.result())
+        for name, jobs in cpu_jobs.items():
+            result[name]["cpu"] = [j.result() for j in jobs]
+            result[name]["cpu_wall_s"] = time.perf_counter() - t0
+        (out / "check.json").write_text(json.dumps(result, indent=1, default=float))
+        table = check_table(result)
+        (out / "check.txt").write_text(table + "\n")
+        log(table)
+
+    return finish
+
+
+def check_table(result: dict) -> str:
+    lines = ["| case | backend | n ok | interior porosity | bulk porosity | coordination | lid force / target (min, max) |",
+             "|---|---|---:|---|---|---|---|"]
+    for name, r in result.items():
+        for backend in ("mjx", "cpu"):
+            ok = [x for x in r.get(backend, []) if x.get("status") == "ok"]
+            pi, pb, co = (ci95([x[k] for x in ok]) for k in ("porosity_interior", "porosity_bulk", "coordination"))
+            ratio = [x["lid_force"] / x["lid_target"] for x in ok if math.isfinite(x.get("lid_target", math.nan))]
+            lid = f"{min(ratio):.4f}, {max(ratio):.4f}" if ratio else "-"
+            lines.append(f"| {name} | {backend} | {len(ok)} / {len(r.get(backend, []))} | {pi[0]:.4f} +- {pi[1]:.4f} | "
+                         f"{pb[0]:.4f} +- {pb[1]:.4f} | {co[0]:.2f} +- {co[1]:.2f} | {lid} |")
+    return "\n".join(lines)
+
+
+# --- throughput ----------------------------------------------------------------------------
+
+def throughput(out: Path, args, pool, log) -> None:
+    pending = Pending(out / "throughput_rows.csv")
+    args._pending.append(pending)
+    spec = paper_spec("monodisperse", 0.3, args.grains, preset=args.preset)
+    for b in args.throughput:
+        if args.deadline - time.time() < 60:
+            log(f"  skip throughput B={b}: out of time")
+            continue
+        rows, packs, info, _ = run_batch(spec, b, args.impl, args.max_time, log, pool)
+        info["realizations_per_h"] = b * 3600 / info["run_wo_compile_s"]
+        info["realizations_per_h_with_compile"] = b * 3600 / (info["run_s"] + info["plan_s"])
+        with open(out / "throughput.jsonl", "a") as f:
+            f.write(json.dumps(info) + "\n")
+        summarize_too = args.summarize_throughput and b <= 64
+        log(f"  B={b}: {info['realizations_per_h']:.0f} realizations/h ({info['realizations_per_h_with_compile']:.0f} "
+            f"with planning and compile)")
+        if summarize_too:  # its packs' porosity too (a check that the large batch is sound)
+            for r in rows:
+                r.update(kind="monodisperse", amplitude=0.3)
+            pending.add(rows, submit_summaries(pool, packs, out / "packs"))
+        else:
+            append_rows(out / "throughput_rows.csv", [dict(r, kind="monodisperse", amplitude=0.3) for r in rows])
+
+
+def _cpu_progress(spec, seconds: float, path: str) -> None:
+    """Worker: build_pack for ``seconds`` of wall time, writing (wall, simulated, phase) lines."""
+    import signal
+
+    from particula_mj.sim import protocol
+
+    t0 = time.perf_counter()
+    last = [0.0]
+
+    def update(self, released, sim_time, energy, phase):
+        now = time.perf_counter() - t0
+        if now - last[0] > 2.0:
+            last[0] = now
+            with open(path, "a") as f:
+                f.write(f"{now:.2f} {sim_time:.4f} {released} {phase.replace(' ', '_')}\n")
+
+    protocol.Progress.update = update
+    signal.alarm(int(seconds))
+    try:
+        protocol.build_pack(spec)
+    except BaseException:  # noqa: BLE001 - the alarm ends it
+        pass
+
+
+def start_cpu_rate(out: Path, args) -> list:
+    """Start the 16-core pool: ``args.cpu_workers`` CPU build_pack processes of the 2500-grain
+    pack, each for ``args.cpu_rate`` s of wall time (the pack does not finish in that time); they
+    run beside the GPU work."""
+    import multiprocessing as mp
+
+    from particula_mj.sim.batch import realization_specs
+
+    specs = realization_specs(paper_spec("monodisperse", 0.3, args.grains, preset=args.preset), args.cpu_workers)
+    procs = []
+    for k, s in enumerate(specs):
+        p = mp.get_context("spawn").Process(target=_cpu_progress,
+                                            args=(s, args.cpu_rate, str(out / f"cpu_progress_{k}.txt")))
+        p.start()
+        procs.append(p)
+    return procs
+
+
+def finish_cpu_rate(out: Path, args, procs: list, log) -> None:
+    """Wait for the pool, then report each process's simulated seconds per wall second."""
+    for p in procs:
+        p.join(args.cpu_rate + 60)
+        if p.is_alive():
+            p.kill()
+    rates = []
+    for k in range(len(procs)):
+        f = out / f"cpu_progress_{k}.txt"
+        if f.is_file():
+            lines = [ln.split() for ln in f.read_text().splitlines() if ln.strip()]
+            if lines:
+                rates.append({"process": k, "wall": float(lines[-1][0]), "sim": float(lines[-1][1]),
+                              "released": int(lines[-1][2]), "phase": lines[-1][3], "trace": lines})
+            f.unlink()
+    (out / "cpu_rate.json").write_text(json.dumps({"workers": args.cpu_workers, "seconds": args.cpu_rate,
+                                                    "grains": args.grains, "preset": args.preset,
+                                                    "processes": rates}, indent=1))
+    sims = [r["sim"] / r["wall"] for r in rates if r["wall"] > 0]
+    log(f"CPU pool: {len(rates)} processes, simulated s per wall s: median {np.median(sims) if sims else math.nan:.4f}; "
+        f"phases {[r['phase'] for r in rates]}")
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default="dense_study_out")
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("--study", action="store_true")
+    ap.add_argument("--throughput", type=int, nargs="*", default=[])
+    ap.add_argument("--cpu-rate", type=float, default=0.0, help="seconds of the CPU pool's run (0: none)")
+    ap.add_argument("--cpu-workers", type=int, default=16)
+    ap.add_argument("--no-cpu", action="store_true", help="--check without the CPU side")
+    ap.add_argument("--resume", default=None, help="a study.csv of an earlier run")
+    ap.add_argument("--budget-s", type=float, default=500.0, help="wall seconds for the whole script")
+    ap.add_argument("--first-unit-s", type=float, default=60.0, help="assumed cost of a study unit before one ran")
+    ap.add_argument("--grains", type=int, default=2500)
+    ap.add_argument("--realizations", type=int, default=8)
+    ap.add_argument("--check-grains", type=int, default=500)
+    ap.add_argument("--check-realizations", type=int, default=16)
+    ap.add_argument("--amplitudes", type=float, nargs="*", default=list(AMPLITUDES))
+    ap.add_argument("--kinds", nargs="*", default=list(KINDS))
+    ap.add_argument("--preset", default="fast")
+    ap.add_argument("--max-time", type=float, default=15.0, help="simulated seconds before a batch stops")
+    ap.add_argument("--impl", default=None)
+    ap.add_argument("--workers", type=int, default=15, help="summary / CPU-pack processes")
+    ap.add_argument("--summarize-throughput", action="store_true", help="porosity of throughput packs (B <= 64)")
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args(argv)
+    args.impl = args.impl or default_impl()
+    if args.quick:
+        args.grains, args.realizations, args.check_grains, args.check_realizations = 30, 2, 30, 2
+        args.amplitudes, args.workers = args.amplitudes[:2], 2
+    args.deadline = time.time() + args.budget_s
+    args._pending = []
+    out = Path(args.out)
+    (out / "qpos").mkdir(parents=True, exist_ok=True)
+    logf = open(out / "log.txt", "a")
+
+    def log(msg):
+        print(msg, flush=True)
+        logf.write(msg + "\n")
+        logf.flush()
+
+    log(f"dense_study {' '.join(sys.argv[1:])}: impl={args.impl}, {os.cpu_count()} CPUs")
+    import multiprocessing as mp
+
+    cpu_procs = start_cpu_rate(out, args) if args.cpu_rate > 0 else []
+    with ProcessPoolExecutor(args.workers, mp_context=mp.get_context("spawn")) as pool:
+        finish_check = check(out, args, pool, log) if args.check else None
+        pending = Pending(out / "study.csv")
+        if args.study:
+            study(out, args, pool, log, pending)
+        if args.throughput:
+            throughput(out, args, pool, log)
+        if finish_check is not None:
+            finish_check()
+        for p in [pending, *args._pending]:
+            p.flush(wait_until=max(args.deadline, time.time() + 30))
+        if args.study:
+            write_study_table(out, log)
+    if cpu_procs:
+        finish_cpu_rate(out, args, cpu_procs, log)
+
+
+if __name__ == "__main__":
+    main()
