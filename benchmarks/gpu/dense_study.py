@@ -383,7 +383,9 @@ def throughput(out: Path, args, pool, log) -> None:
         if args.deadline - time.time() < 60:
             log(f"  skip throughput B={b}: out of time")
             continue
-        rows, packs, info, _ = run_batch(spec, b, args.impl, args.max_time, log, pool)
+        partial = b > args.full_batch_max
+        rows, packs, info, _ = run_batch(spec, b, args.impl, args.partial_time if partial else args.max_time, log, pool)
+        info["partial"] = partial  # stopped after --partial-time s simulated: its step rate only
         info["realizations_per_h"] = b * 3600 / info["run_wo_compile_s"]
         info["realizations_per_h_with_compile"] = b * 3600 / (info["run_s"] + info["plan_s"])
         with open(out / "throughput.jsonl", "a") as f:
@@ -486,6 +488,8 @@ def main(argv=None) -> None:
     ap.add_argument("--max-time", type=float, default=15.0, help="simulated seconds before a batch stops")
     ap.add_argument("--impl", default=None)
     ap.add_argument("--workers", type=int, default=15, help="summary / CPU-pack processes")
+    ap.add_argument("--full-batch-max", type=int, default=64, help="larger throughput batches run --partial-time only")
+    ap.add_argument("--partial-time", type=float, default=1.0, help="simulated s of a partial throughput batch")
     ap.add_argument("--summarize-throughput", action="store_true", help="porosity of throughput packs (B <= 64)")
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args(argv)
