@@ -163,10 +163,13 @@ def run_batch(spec: S.PackSpec, nworld: int, impl: str, max_time: float, log=pri
 
     res = run_protocol(stepper, plan, max_time=max_time, on_chunk=on_chunk)
     t1 = time.perf_counter()
+    t_plan = t1 - t0 - res.wall["run"]  # planning, staging and the device data's set-up
     packs = finish_protocol_packs(plan, res, {"mjx": {"impl": impl, "steps": res.steps}}, strict=False)
     t_finish = time.perf_counter() - t1
     steady = float(np.median(chunk_wall[1:])) if len(chunk_wall) > 1 else math.nan
-    compile_s = chunk_wall[0] - steady if chunk_wall else math.nan
+    # the first chunk's excess over a steady chunk: XLA compile and Warp's kernel loads (the
+    # data's own set-up, stepper.start, is before run_protocol's clock and in 'plan_s')
+    compile_s = res.wall["first_chunk"] - steady
     info = {"name": spec.name, "B": nworld, "impl": impl, "grains": plan.pop.n, "steps": res.steps,
             "sim_time": res.sim_time, "plan_s": t_plan, "run_s": res.wall["run"], "host_s": res.wall["host"],
             "first_chunk_s": chunk_wall[0] if chunk_wall else math.nan, "steady_chunk_s": steady,
@@ -386,12 +389,13 @@ def throughput(out: Path, args, pool, log) -> None:
         partial = b > args.full_batch_max
         rows, packs, info, _ = run_batch(spec, b, args.impl, args.partial_time if partial else args.max_time, log, pool)
         info["partial"] = partial  # stopped after --partial-time s simulated: its step rate only
-        info["realizations_per_h"] = b * 3600 / info["run_wo_compile_s"]
+        # a partial batch has no finished realization: its steady step rate only
+        info["realizations_per_h"] = math.nan if partial else b * 3600 / info["run_wo_compile_s"]
         info["realizations_per_h_with_compile"] = b * 3600 / (info["run_s"] + info["plan_s"])
         with open(out / "throughput.jsonl", "a") as f:
             f.write(json.dumps(info) + "\n")
         summarize_too = args.summarize_throughput and b <= 64
-        log(f"  B={b}: {info['realizations_per_h']:.0f} realizations/h ({info['realizations_per_h_with_compile']:.0f} "
+        log(f"  B={b}: {info['world_steps_per_s']:.0f} world-steps/s, {info['realizations_per_h']:.0f} realizations/h ({info['realizations_per_h_with_compile']:.0f} "
             f"with planning and compile)")
         if summarize_too:  # its packs' porosity too (a check that the large batch is sound)
             for r in rows:
