@@ -9,11 +9,12 @@ protocol above it only speaks of grains, not of qpos addresses.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
+from .. import container
 from ..errors import SimulationDiverged
 from ..pack import CONTAINER_ID, LID_ID, Contacts
 from ..scene import builder
@@ -27,15 +28,10 @@ _WARNINGS = ("mjWARN_INERTIA", "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL",
 
 @dataclass
 class StepTimer:
-    """Wall time inside MuJoCo versus total, s."""
+    """Steps taken and wall time spent inside MuJoCo, s."""
 
     mujoco_s: float = 0.0
     steps: int = 0
-    started: float = field(default_factory=time.perf_counter)
-
-    @property
-    def total_s(self) -> float:
-        return time.perf_counter() - self.started
 
 
 class Simulation:
@@ -94,7 +90,6 @@ class Simulation:
         lid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "lid")
         if lid >= 0:
             self.body_to_grain[lid] = LID_ID
-        self.lid_body = lid
         self._qidx = (self.qadr[:, None] + np.arange(7)[None, :])
         self._vidx = (self.vadr[:, None] + np.arange(6)[None, :])
 
@@ -213,12 +208,7 @@ class Simulation:
         p = self.qpos(live)[:, :3]
         c = self.pop.container
         t = c.wall_thickness
-        if c.kind == "cylinder":
-            out = np.hypot(p[:, 0], p[:, 1]) > c.size[0] / 2 + t
-        else:
-            out = (np.abs(p[:, 0]) > c.size[0] / 2 + t) | (np.abs(p[:, 1]) > c.size[1] / 2 + t)
-        out |= p[:, 2] < -t
-        return live[out]
+        return live[container.escaped(c, p, t, -t)]
 
     def check_health(self) -> None:
         """Raise SimulationDiverged naming the step and the grain on NaN/Inf, bad qacc, or a

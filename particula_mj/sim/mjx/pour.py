@@ -6,7 +6,7 @@ only by their seed (the realizations of one spec) become one MJX batch, one worl
 1. host, CPU builder: the population (``plan_population``) and the MuJoCo scene
    (``scene_layout`` / ``new_scene`` / ``add_grains``) of the group's first spec, every grain
    added and marked released (collisions and gravity on, no parking);
-2. host: :func:`~.backend.check_mjx_compatible`, and each world staged with
+2. host: :func:`~.checks.check_mjx_compatible`, and each world staged with
    :func:`~.staging.stage_pour` from its own spec's seed (so a world's pack depends on its
    spec, not on the batch it ran in);
 3. device: :func:`pour_until_rest` steps the batch until every world is at rest (fastest
@@ -15,7 +15,7 @@ only by their seed (the realizations of one spec) become one MJX batch, one worl
    passed (an error, as on the CPU);
 4. host: one CPU ``mj_forward`` per world with the final state gives the contacts (float64),
    and the pack is assembled and checked exactly as the CPU pour's (``assemble_pack`` /
-   ``check_pack``) and summarised with ``batch.summarize``.
+   ``check_pack``) and summarised with ``analysis.summary.summarize``.
 
 Specs with several beds, shaking or a lid run the whole protocol batched (:mod:`.protocol`);
 what does not batch (cementing or disappearing beds, shaking during a bed's release, a lid in
@@ -31,14 +31,18 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field, replace
-from typing import Any, Sequence
+from typing import TYPE_CHECKING, Any, Sequence
 
 import mujoco
 import numpy as np
 
 from ...errors import LayerNotSettled
-from .backend import IMPLS, MjxBatch, WarpBudget, check_mjx_compatible
+from .backend import MjxBatch, WarpBudget
+from .checks import IMPLS, check_mjx_compatible
 from .staging import ReleaseSchedule, StagedPour, grain_layout, stage_pour
+
+if TYPE_CHECKING:  # host side only: the CPU simulation loads the rest of the package
+    from ..cpu import Simulation
 
 REST_CHUNKS = 2
 """Consecutive chunk ends with every world's fastest grain below the settle speed = at rest."""
@@ -56,7 +60,7 @@ WALL_CLEARANCE = 0.02
 """Staging lattice clearance from the walls, in largest grain diameters."""
 
 
-# --- device side: numpy, mujoco, jax only---------------------------------------------------------
+# --- device side: numpy, mujoco, jax only ---------------------------------------------------
 
 @dataclass
 class PourResult:
@@ -218,7 +222,7 @@ class BatchPlan:
     opts: Any
     layout: Any
     mjspec: mujoco.MjSpec
-    sim: Any
+    sim: "Simulation"
     mjx_model: mujoco.MjModel
     staged: StagedPour
 
@@ -236,13 +240,6 @@ class BatchPlan:
         return int(self.specs[0].seed) if random else None
 
 
-def _footprint(container, clearance: float) -> tuple[float, float]:
-    if container.kind == "cylinder":
-        h = container.size[0] / 2 / math.sqrt(2) - clearance
-        return h, h
-    return container.size[0] / 2 - clearance, container.size[1] / 2 - clearance
-
-
 def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> BatchPlan:
     """Build the scene of a batch of specs that differ only by seed and stage every world.
 
@@ -250,10 +247,11 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
         ValueError: a spec that does not batch (:func:`check_batchable`), specs that differ by
             more than the seed, or a pair of geoms ``impl`` cannot collide.
     """
+    from ...container import lattice_half_extent
     from ...scene import builder
     from ..cpu import Simulation
     from ...plan.population import plan_population
-    from ..protocol import new_pack_scene
+    from ..assemble import new_pack_scene
 
     specs = list(specs)
     for s in specs:
@@ -274,7 +272,7 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
     mjx_model.opt.enableflags &= ~int(mujoco.mjtEnableBit.mjENBL_SLEEP)
     check_mjx_compatible(mjx_model, impl)
     d_max = float(2 * pop.radius.max())
-    half = _footprint(pop.container, WALL_CLEARANCE * d_max)
+    half = lattice_half_extent(pop.container, WALL_CLEARANCE * d_max)
     drop = opts.drop_height * float(pop.diameter.mean())
     lay = grain_layout(mjx_model)
     spacing = STAGING_SPACING if spacing is None else spacing
@@ -292,21 +290,17 @@ def finish_packs(plan: BatchPlan, qpos: np.ndarray, provenance: dict | None = No
     (float64, every grain awake), assembled and checked as the CPU pour's packs.
 
     Raises:
-        RuntimeError: a grain ended outside the container (``check_pack``).
+        RunFailed: a grain ended outside the container (``check_pack``).
     """
-    from ... import __version__
-    from ..protocol import assemble_pack, check_pack
+    from ..assemble import finish_pack, provenance as base_provenance
 
     sim = plan.sim
     packs = []
     for w, spec in enumerate(plan.specs):
         sim.reset_state(qpos[w])
-        prov = {"seed": spec.seed, "particula_mj": __version__, "mujoco": mujoco.__version__,
-                "numpy": np.__version__, "solver": plan.opts.to_dict(), "backend": "mjx", "world": w,
-                "batch_size": plan.nworld, "shape_library_seed": plan.shape_library_seed, **(provenance or {})}
-        pack = assemble_pack(spec, sim, prov, None)
-        prov.update(check_pack(pack, plan.pop.radius))
-        packs.append(pack)
+        prov = base_provenance(spec, plan.opts, "mjx", world=w, batch_size=plan.nworld,
+                               shape_library_seed=plan.shape_library_seed, **(provenance or {}))
+        packs.append(finish_pack(spec, sim, prov))
     return packs
 
 
@@ -334,7 +328,7 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
         budget: impl='warp' budgets (default :func:`~.backend.warp_budget`).
 
     Returns:
-        One :class:`~.batch.Summary` per spec.
+        One :class:`~particula_mj.analysis.summary.Summary` per spec.
 
     Raises:
         ValueError: a spec that does not batch (the message says why and suggests 'cpu').
@@ -342,7 +336,7 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
     """
     from pathlib import Path
 
-    from ..batch import summarize
+    from ...analysis.summary import summarize
 
     impl = impl or _default_impl()
     if impl not in IMPLS:
