@@ -83,7 +83,7 @@ def test_packs_are_inside_supported_and_pressed_at_the_lid_force(batch):
 
 def test_each_world_shakes_with_the_cpu_shakers_stream_from_its_own_seed(batch):
     from particula_mj.plan.population import plan_population
-    from particula_mj.sim.protocol import new_pack_scene
+    from particula_mj.sim.assemble import new_pack_scene
 
     plan = batch[0]
     fresh = mproto.plan_protocol_batch(plan.specs, "jax")

@@ -221,7 +221,7 @@ def append_rows(path: Path, rows: list[dict]) -> None:
 class Pending:
     """Rows waiting for their packs' summaries (worker processes); written to ``path`` once
     complete, or, at the end, without them (status 'gpu_only': the unit's final poses are in
-    qpos/, so its summaries can be made later with --summarize-qpos)."""
+    qpos/, from which its packs can be rebuilt and summarised later)."""
 
     def __init__(self, path: Path):
         self.path, self.items = path, []
@@ -409,7 +409,7 @@ def _cpu_progress(spec, seconds: float, path: str) -> None:
     """Worker: build_pack for ``seconds`` of wall time, writing (wall, simulated, phase) lines."""
     import signal
 
-    from particula_mj.sim import protocol
+    from particula_mj.sim import protocol, settle
 
     t0 = time.perf_counter()
     last = [0.0]
@@ -421,7 +421,7 @@ def _cpu_progress(spec, seconds: float, path: str) -> None:
             with open(path, "a") as f:
                 f.write(f"{now:.2f} {sim_time:.4f} {released} {phase.replace(' ', '_')}\n")
 
-    protocol.Progress.update = update
+    settle.Progress.update = update
     signal.alarm(int(seconds))
     try:
         protocol.build_pack(spec)

@@ -39,7 +39,7 @@ import numpy as np
 from ...errors import LayerNotSettled
 from .backend import MjxBatch, WarpBudget
 from .checks import IMPLS, check_mjx_compatible
-from .staging import ReleaseSchedule, StagedPour, grain_layout, stage_pour
+from .staging import WALL_CLEARANCE, batch_key, ReleaseSchedule, StagedPour, grain_layout, stage_pour
 
 if TYPE_CHECKING:  # host side only: the CPU simulation loads the rest of the package
     from ..cpu import Simulation
@@ -56,8 +56,6 @@ bulk porosity than backend 'cpu' (outside the 95 % intervals), at half of it the
 bulk and interior porosity, for 1.85x the simulated time."""
 STAGING_SPACING = 1.05
 """Staging lattice cell over the largest grain's bounding diameter (see :func:`plan_batch`)."""
-WALL_CLEARANCE = 0.02
-"""Staging lattice clearance from the walls, in largest grain diameters."""
 
 
 # --- device side: numpy, mujoco, jax only ---------------------------------------------------
@@ -191,15 +189,11 @@ def check_batchable(spec) -> None:
     check_protocol_batchable(spec)
 
 
-def _group_key(spec) -> str:
-    return repr(replace(spec, seed=0))
-
-
 def group_specs(specs: Sequence) -> list[list[int]]:
     """Indices of ``specs`` grouped by everything but the seed (first-seen order)."""
     groups: dict[str, list[int]] = {}
     for i, s in enumerate(specs):
-        groups.setdefault(_group_key(s), []).append(i)
+        groups.setdefault(batch_key(s), []).append(i)
     return list(groups.values())
 
 
@@ -259,7 +253,7 @@ def plan_batch(specs: Sequence, impl: str, spacing: float | None = None) -> Batc
         if not is_plain_pour(s):
             raise ValueError("plan_batch stages one loose bed without shaking or lid; "
                              "plan beds, shaking and lids with protocol.plan_protocol_batch")
-    if len({_group_key(s) for s in specs}) != 1:
+    if len({batch_key(s) for s in specs}) != 1:
         raise ValueError("one MJX batch holds specs that differ only by their seed")
     spec = specs[0]
     pop = plan_population(spec)
@@ -389,7 +383,7 @@ def _run_protocol_group(specs, ids, impl, chunk_time, budget, out_dir, wall_band
     """
     from pathlib import Path
 
-    from ..batch import summarize
+    from ...analysis.summary import summarize
     from .protocol import finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol
 
     t0 = time.perf_counter()

@@ -36,7 +36,7 @@ import mujoco
 import numpy as np
 
 from .backend import WarpBudget, check_mjx_compatible
-from .staging import GrainLayout, grain_layout, stage_column
+from .staging import WALL_CLEARANCE, GrainLayout, batch_key, grain_layout, stage_column
 from .stepper import NOT_YET, ChunkInputs, Controls, ProtocolStepper
 
 REST_CHUNKS = 2
@@ -137,7 +137,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
     """
     from ..compaction import LID_FORCE_TOLERANCE, LID_GAP, LID_HOLD, LID_RAMP, _plateau
     from ..monitor import interior_solid_fraction
-    from ..protocol import SETTLE_CHECKS
+    from ..settle import SETTLE_CHECKS
 
     spec = plan.specs[0]
     opts, pop, B = plan.opts, plan.pop, stepper.nworld
@@ -400,13 +400,13 @@ def plan_protocol_batch(specs, impl: str, map=map) -> ProtocolPlan:
     from ..compaction import LID_SPEED
     from ..cpu import Simulation
     from ..monitor import collision_volumes
-    from ..protocol import new_pack_scene
-    from .pour import WALL_CLEARANCE, _footprint, _group_key
+    from ..assemble import new_pack_scene
+    from ...container import lattice_half_extent
 
     specs = list(specs)
     for s in specs:
         check_protocol_batchable(s)
-    if len({_group_key(s) for s in specs}) != 1:
+    if len({batch_key(s) for s in specs}) != 1:
         raise ValueError("one MJX batch holds specs that differ only by their seed")
     spec = specs[0]
     pop = plan_population(spec)
@@ -430,7 +430,7 @@ def plan_protocol_batch(specs, impl: str, map=map) -> ProtocolPlan:
     check_mjx_compatible(model, impl)
     lay = grain_layout(model)
     d_max = float(2 * pop.radius.max())
-    half = _footprint(pop.container, WALL_CLEARANCE * d_max)
+    half = lattice_half_extent(pop.container, WALL_CLEARANCE * d_max)
     drop = opts.drop_height * float(pop.diameter.mean())
     qpos = np.tile(np.asarray(model.qpos0, float), (len(specs), 1))
     beds, z = [], float(pop.container.size[2])
@@ -491,10 +491,9 @@ def finish_protocol_packs(plan: ProtocolPlan, result: ProtocolResult, provenance
     Raises:
         RunFailed: a grain of a finished world ended outside the container (``strict``).
     """
-    from ... import __version__
     from ...pack import LidState
+    from ..assemble import assemble_pack, check_pack, provenance as base_provenance
     from ..compaction import lid_contacts, lid_height
-    from ..protocol import assemble_pack, check_pack
 
     sim = plan.sim
     m = sim.model
@@ -511,10 +510,8 @@ def finish_protocol_packs(plan: ProtocolPlan, result: ProtocolResult, provenance
             sim.data.ctrl[lid_act] = -force
             f, _, _ = lid_contacts(sim)
             lid = LidState(height=lid_height(sim), force=f, target_force=force, area=plan.layout.lid_area)
-        prov = {"seed": spec.seed, "particula_mj": __version__, "mujoco": mujoco.__version__,
-                "numpy": np.__version__, "solver": plan.opts.to_dict(), "backend": "mjx", "world": w,
-                "batch_size": plan.nworld, "library_seed": plan.library_seed, "protocol": spec.protocol,
-                "phases": result.worlds[w], **(provenance or {})}
+        prov = base_provenance(spec, plan.opts, "mjx", world=w, batch_size=plan.nworld,
+                               library_seed=plan.library_seed, phases=result.worlds[w], **(provenance or {}))
         pack = assemble_pack(spec, sim, prov, lid)
         try:
             prov.update(check_pack(pack, plan.pop.radius))

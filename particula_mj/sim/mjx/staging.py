@@ -20,6 +20,16 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+WALL_CLEARANCE = 0.02
+"""Staging clearance from the walls, in largest grain diameters."""
+
+
+def batch_key(spec) -> str:
+    """What the specs of one batch share: everything but the seed."""
+    from dataclasses import replace
+
+    return repr(replace(spec, seed=0))
+
 @dataclass(frozen=True)
 class GrainLayout:
     """Where each grain (a body with a free joint) lives in qpos/qvel.
