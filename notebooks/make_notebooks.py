@@ -160,15 +160,16 @@ from particula_mj.render import View, render_mesh
 gallery = [0.0, 0.2, 0.4, 0.6, 0.8, 1.0]
 grains = [perlin_grain(amplitude=a, subdivisions=SUBDIVISIONS, seed=1, **NOISE) for a in gallery]
 metrics = [grain_metrics(g) for g in grains]
-# mean curvature x equivalent radius: 1 on a sphere; hull edges and corners are sharper
-hn = [m.vertex_curvature * m.equivalent_diameter / 2 for m in metrics]
+# the full-resolution surface (surface_* metrics): the shape study is about it, not about the
+# capped hull MuJoCo collides. Mean curvature x equivalent radius: 1 on a sphere
+hn = [m.vertex_curvature * m.surface_equivalent_diameter / 2 for m in metrics]
 norm = Normalize(0.0, float(np.percentile(np.concatenate(hn), 95)))
 cmap = colormaps["magma"]
 fig, axes = plt.subplots(1, len(gallery), figsize=(2.3 * len(gallery), 2.9))
 for ax, g, h, a, m in zip(axes, grains, hn, gallery, metrics):
     ax.imshow(render_mesh(g.vertices, g.faces, vertex_colors=cmap(norm(h))[:, :3], width=260, height=260,
                           view=View(azimuth=30, elevation=-20), crease_angle=5.0))
-    ax.set_title(f"amplitude {a:.1f}\\nsphericity {m.sphericity:.3f}", fontsize=9)
+    ax.set_title(f"amplitude {a:.1f}\\nsphericity {m.surface_sphericity:.3f}", fontsize=9)
     ax.axis("off")
 fig.colorbar(plt.cm.ScalarMappable(norm, cmap), ax=axes, shrink=0.7, label="mean curvature x r_eq")
 fig.savefig(FIGURES / "grain_gallery.png", dpi=110, bbox_inches="tight")
@@ -179,7 +180,7 @@ rows = []
 for a in AMPLITUDES:
     for seed in range(GRAINS_PER_AMPLITUDE):
         m = grain_metrics(perlin_grain(amplitude=float(a), subdivisions=SUBDIVISIONS, seed=seed, **NOISE))
-        rows.append((a, m.sphericity, m.mean_curvature_normalized))
+        rows.append((a, m.surface_sphericity, m.mean_curvature_normalized))
 rows = np.array(rows)
 stats = {k: np.array([[rows[rows[:, 0] == a, k].mean(), rows[rows[:, 0] == a, k].std(ddof=1)] for a in AMPLITUDES])
          for k in (1, 2)}
@@ -214,7 +215,7 @@ PACKING_STRUCTURE = [
 Loose (poured) and dense (poured, then shaken) packs of equal frictional spheres: a picture,
 the vertical porosity profile and the profile against distance to the side walls (the wall
 effect: porosity 1 at the wall, oscillating to the bulk value within ~4-5 diameters), and the
-distribution of coordination numbers (REFERENCE.md: frictional loose ~4.5-5, jammed ~6).
+distribution of coordination numbers (docs/references.md: frictional loose ~4.5-5, jammed ~6).
 Then the solid fraction of spheroid packs against aspect ratio (for frictionless jammed
 ellipsoids it peaks near aspect ratio ~1.5; Donev et al. 2004, Science 303, 990)."""),
     ("code", """\
@@ -358,7 +359,7 @@ POROSITY_VS_AMPLITUDE = [
 Al Ibrahim et al. (2019) built dense (shaken), frictionless packs of 2500 Perlin grains and
 found the porosity falling steeply as the grains become less spherical (amplitude 0 to 0.2),
 then flattening: monodisperse ~0.36 at amplitude 0 to ~0.28 at 1.0, log-normal polydisperse
-~0.32 to ~0.24 (REFERENCE.md). We repeat it with `sweep`: one spec field (the amplitude)
+~0.32 to ~0.24 (docs/references.md). We repeat it with `sweep`: one spec field (the amplitude)
 varied over values, several realizations each (different random streams, same seeds for every
 amplitude), porosity mean and 95% confidence interval.
 
@@ -427,7 +428,7 @@ for label, size in SIZES.items():
 # else the bulk porosity of the whole container up to the top surface
 metric = ("porosity_interior" if all(np.isfinite(t.raw["porosity_interior"]).all() for t in tables.values())
           else "porosity_bulk")
-PAPER = {"monodisperse": (0.36, 0.28), "log-normal": (0.32, 0.24)}  # amplitude 0 and 1.0 (REFERENCE.md)
+PAPER = {"monodisperse": (0.36, 0.28), "log-normal": (0.32, 0.24)}  # amplitude 0 and 1.0 (docs/references.md)
 
 fig, ax = plt.subplots(figsize=(6.4, 5.2))
 for (label, table), color in zip(tables.items(), ("tab:blue", "tab:orange")):

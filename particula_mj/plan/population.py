@@ -17,12 +17,14 @@ import numpy as np
 from ..container import footprint_size, prism_volume
 from ..grains.distributions import moment, sample_diameters, split_counts
 from ..grains.grain import Grain
-from ..grains.metrics import grain_metrics
+from ..grains.solid import collided_solid
 from ..grains.shapes import make_grain
 from ..pack import ContainerGeometry
 from ..spec import Container, GrainGroup, PackSpec, SpecError
 
 RANDOM_SHAPE_KINDS = ("perlin", "deformed_cube")
+MIN_WIDTH_OVER_GRAIN = 2.0
+"""The container's inner width must hold this many of the largest grain's bounding diameter."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,8 +33,9 @@ class Population:
 
     Attributes:
         shapes: unit shapes (target diameter 1 m).
-        shape_volume: (s,) volume of each unit shape, m^3.
-        shape_radius: (s,) bounding radius of each unit shape about its centroid, m.
+        shape_volume: (s,) volume of each unit shape's collided solid, m^3.
+        shape_radius: (s,) bounding radius of each unit shape's collided solid about its
+            centroid, m.
         shape_id: (n,) int into ``shapes``.
         diameter: (n,) target diameter (the scale of the unit shape), m.
         layer: (n,) layer index.
@@ -111,6 +114,9 @@ def auto_container(container: Container, solid_volume: float, d_max: float) -> C
 
     With ``auto_size`` the given size is scaled (proportions kept) so that the expected bulk
     volume ``solid_volume / (1 - estimated_porosity)`` fills ``1 - buffer`` of the height.
+    Where that leaves the container narrower than :data:`MIN_WIDTH_OVER_GRAIN` largest grains
+    (few or large grains), it is widened to that width and lowered so that its volume, and
+    so the expected fill, stays the same.
 
     Args:
         container: the spec's container.
@@ -123,7 +129,10 @@ def auto_container(container: Container, solid_volume: float, d_max: float) -> C
         base = prism_volume(container, x, y, z)
         s = (bulk / ((1.0 - container.buffer) * base)) ** (1.0 / 3.0)
         x, y, z = x * s, y * s, z * s
-    if min(x, y) < 2.0 * d_max:
+        widen = MIN_WIDTH_OVER_GRAIN * d_max / min(x, y)
+        if widen > 1.0:  # few grains: widen to the width rule, same volume (a flatter container)
+            x, y, z = x * widen, y * widen, z / widen**2
+    if min(x, y) < MIN_WIDTH_OVER_GRAIN * d_max:
         raise SpecError("container.size", container.size,
                         f"the container's width ({min(x, y):.4g} m) must be at least two of the largest "
                         f"grain's diameter ({d_max:.4g} m); enlarge it or set auto_size = true")
@@ -150,7 +159,7 @@ def plan_population(spec: PackSpec, rng: np.random.Generator | None = None) -> P
             d3[(li, gi)] = moment(group.size, 3)
             est = max(1, math.ceil(spec.grain_count * layer.proportion))
             libs[(li, gi)] = _unit_shapes(group, est, shape_rng)
-            vols[(li, gi)] = float(np.mean([grain_metrics(g).volume for g in libs[(li, gi)]]))
+            vols[(li, gi)] = float(np.mean([collided_solid(g).volume for g in libs[(li, gi)]]))
     counts = _group_counts(spec, vols, d3)
 
     shapes: list[Grain] = []
@@ -189,9 +198,9 @@ def plan_population(spec: PackSpec, rng: np.random.Generator | None = None) -> P
             cols["friction"].append(group.friction)
             cols["restitution"].append(group.restitution)
 
-    metrics = [grain_metrics(g) for g in shapes]
-    shape_volume = np.array([m.volume for m in metrics])
-    shape_radius = np.array([np.linalg.norm(g.vertices, axis=1).max() for g in shapes])
+    solids = [collided_solid(g) for g in shapes]      # what MuJoCo collides
+    shape_volume = np.array([sol.volume for sol in solids])
+    shape_radius = np.array([sol.circumradius for sol in solids])
     arr = {k: np.asarray(v, dtype=int if k in ("shape_id", "layer", "group") else float) for k, v in cols.items()}
     solid = float(np.sum(shape_volume[arr["shape_id"]] * arr["diameter"] ** 3))
     d_max = float(np.max(2 * shape_radius[arr["shape_id"]] * arr["diameter"]))
