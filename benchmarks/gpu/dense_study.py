@@ -351,10 +351,17 @@ def check(out: Path, args, pool, log):
             for r, j in zip(rows, jobs):
                 if j is not None:
                     r.update(j.result())
-        for name, jobs in cpu_jobs.items():
-            result[name]["cpu"] = [j.result() for j in jobs]
+        (out / "check.json").write_text(json.dumps(result, indent=1, default=float))  # the MJX side first
+        for name, jobs in cpu_jobs.items():  # then the CPU packs finished by the deadline
+            cpu = []
+            for j in jobs:
+                try:
+                    cpu.append(j.result(timeout=max(0.0, args.deadline - time.time())))
+                except Exception as e:  # noqa: BLE001 - not finished in time (or failed)
+                    cpu.append({"status": "unfinished" if not j.done() else type(e).__name__})
+            result[name]["cpu"] = cpu
             result[name]["cpu_wall_s"] = time.perf_counter() - t0
-        (out / "check.json").write_text(json.dumps(result, indent=1, default=float))
+            (out / "check.json").write_text(json.dumps(result, indent=1, default=float))
         table = check_table(result)
         (out / "check.txt").write_text(table + "\n")
         log(table)
@@ -516,7 +523,8 @@ def main(argv=None) -> None:
     import multiprocessing as mp
 
     cpu_procs = start_cpu_rate(out, args) if args.cpu_rate > 0 else []
-    with ProcessPoolExecutor(args.workers, mp_context=mp.get_context("spawn")) as pool:
+    pool = ProcessPoolExecutor(args.workers, mp_context=mp.get_context("spawn"))
+    try:
         finish_check = check(out, args, pool, log) if args.check else None
         pending = Pending(out / "study.csv")
         if args.study:
@@ -529,6 +537,11 @@ def main(argv=None) -> None:
             p.flush(wait_until=max(args.deadline, time.time() + 30))
         if args.study:
             write_study_table(out, log)
+    finally:  # CPU packs still running at the deadline are stopped, not waited for
+        procs = list((getattr(pool, "_processes", None) or {}).values())
+        pool.shutdown(wait=False, cancel_futures=True)
+        for proc in procs:
+            proc.terminate()
     if cpu_procs:
         finish_cpu_rate(out, args, cpu_procs, log)
 
