@@ -265,7 +265,8 @@ GRAIN_KIND_BRANCHES = {
     # (module, comparison) -> how many: branches on a GRAIN's kind, a different concept
     ("particula_mj/analysis/porosity.py", "s.kind in ('ellipsoid', 'cylinder')"): 1,
     ("particula_mj/analysis/raster.py", "kind == 'box'"): 1,
-    ("particula_mj/analysis/raster.py", "s.kind == 'cylinder'"): 1,
+    ("particula_mj/analysis/raster.py", "s.kind == 'cylinder'"): 2,
+    ("particula_mj/analysis/raster.py", "s.kind == 'box'"): 1,  # a grain solid's support function
     ("particula_mj/analysis/raster.py", "s.kind in ('convex', 'box')"): 2,
     ("particula_mj/io/particula/parameters.py", "kind == 'box'"): 2,
     ("particula_mj/sim/mjx/toy.py", "walls == 'box'"): 1,  # the toy scene's wall geoms: planes or boxes
