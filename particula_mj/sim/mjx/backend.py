@@ -134,6 +134,16 @@ class BatchResult:
     trajectory: np.ndarray | None = None
 
 
+def track_warp_budgets(d, peak_nefc, peak_nacon, iters):
+    """Inside a jitted MuJoCo Warp step: the running peaks of constraint rows (per world) and
+    contacts (all worlds), and the solver-iteration overflow flags, updated from ``d``."""
+    import jax.numpy as jnp
+
+    impl = d._impl
+    return (jnp.maximum(peak_nefc, jnp.max(impl.nefc)), jnp.maximum(peak_nacon, jnp.max(impl.nacon)),
+            iters | (jnp.max(impl.overflow) & _OVERFLOW_ITERATIONS))
+
+
 class MjxBatch:
     """B worlds of one model, stepped in jitted chunks: ``jit(vmap(scan(step)))``.
 
@@ -218,10 +228,7 @@ class MjxBatch:
             qvel = qvel.at[vz_idx].set(jnp.where(released, jnp.maximum(vz, -vcap), vz))
             d = d.replace(qpos=qpos, qvel=qvel)
             if warp:
-                impl = d._impl
-                peak_nefc = jnp.maximum(peak_nefc, jnp.max(impl.nefc))
-                peak_nacon = jnp.maximum(peak_nacon, jnp.max(impl.nacon))
-                iters = iters | (jnp.max(impl.overflow) & _OVERFLOW_ITERATIONS)
+                peak_nefc, peak_nacon, iters = track_warp_budgets(d, peak_nefc, peak_nacon, iters)
             return (d, k, peak_nefc, peak_nacon, iters), None
 
         zero = jnp.zeros((), jnp.int32)
@@ -383,4 +390,4 @@ def _quiet_iteration_warnings(mx):
         return mx
 
 
-__all__ = ["WarpBudget", "warp_budget", "BatchResult", "MjxBatch"]
+__all__ = ["WarpBudget", "warp_budget", "BatchResult", "MjxBatch", "track_warp_budgets"]

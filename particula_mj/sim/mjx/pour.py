@@ -328,10 +328,6 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
         ValueError: a spec that does not batch (the message says why and suggests 'cpu').
         LayerNotSettled: a batch not at rest after ``solver.max_layer_time``.
     """
-    from pathlib import Path
-
-    from ...analysis.summary import summarize
-
     impl = impl or _default_impl()
     if impl not in IMPLS:
         raise ValueError(f"impl = {impl!r}: must be one of {', '.join(IMPLS)}")
@@ -361,17 +357,9 @@ def run_specs_mjx(specs: Sequence, out_dir: str | None = None, wall_band: float 
                     f"speed {plan.opts.settle_speed:.3g} m/s): "
                     "raise solver.max_layer_time or solver.settle_speed")
             t1 = time.perf_counter()
-            prov = {"mjx": {"impl": impl, "steps": res.steps, "simulated_time": res.sim_time,
-                            "chunk_steps": chunk, "wall": res.wall, **res.diagnostics},
-                    "steps": res.steps, "simulated_time": res.sim_time}
-            packs = finish_packs(plan, res.qpos, prov)
+            packs = finish_packs(plan, res.qpos, _batch_provenance(impl, res, chunk))
             wall = (t_plan + res.wall["run"]) / plan.nworld + (time.perf_counter() - t1) / plan.nworld
-            for i, pack in zip(ids, packs):
-                path = ""
-                if out_dir:
-                    path = str(Path(out_dir) / f"{specs[i].name}_seed{specs[i].seed}.h5")
-                    pack.save(path)
-                out[i] = summarize(pack, wall, wall_band, path)
+            _save_and_summarize(packs, [specs[i] for i in ids], ids, out, wall, wall_band, out_dir)
     return out
 
 
@@ -381,9 +369,6 @@ def _run_protocol_group(specs, ids, impl, chunk_time, budget, out_dir, wall_band
     Raises:
         LayerNotSettled: a world that failed or did not finish (its message).
     """
-    from pathlib import Path
-
-    from ...analysis.summary import summarize
     from .protocol import finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol
 
     t0 = time.perf_counter()
@@ -398,14 +383,28 @@ def _run_protocol_group(specs, ids, impl, chunk_time, budget, out_dir, wall_band
                               f"{plan.specs[w].seed}): {res.worlds[w].get('failure')}; raise solver.max_layer_time "
                               "or solver.settle_speed, or use backend 'cpu'")
     t1 = time.perf_counter()
-    prov = {"mjx": {"impl": impl, "steps": res.steps, "simulated_time": res.sim_time,
-                    "chunk_steps": stepper.chunk_steps, "wall": res.wall, **res.diagnostics},
-            "steps": res.steps, "simulated_time": res.sim_time}
-    packs = finish_protocol_packs(plan, res, prov)
+    packs = finish_protocol_packs(plan, res, _batch_provenance(impl, res, stepper.chunk_steps))
     wall = (t_plan + res.wall["run"] + time.perf_counter() - t1) / plan.nworld
-    for i, pack in zip(ids, packs):
+    _save_and_summarize(packs, [specs[i] for i in ids], ids, out, wall, wall_band, out_dir)
+
+
+def _batch_provenance(impl: str, res, chunk_steps: int) -> dict:
+    """The batch's share of each pack's provenance: MJX implementation, steps, time, budgets."""
+    return {"mjx": {"impl": impl, "steps": res.steps, "simulated_time": res.sim_time,
+                    "chunk_steps": chunk_steps, "wall": res.wall, **res.diagnostics},
+            "steps": res.steps, "simulated_time": res.sim_time}
+
+
+def _save_and_summarize(packs: list, specs: Sequence, ids: Sequence[int], out: list, wall: float,
+                        wall_band: float | None, out_dir: str | None) -> None:
+    """Write each pack (when ``out_dir``) and put its summary at ``out[ids[k]]``."""
+    from pathlib import Path
+
+    from ...analysis.summary import summarize
+
+    for i, spec, pack in zip(ids, specs, packs):
         path = ""
         if out_dir:
-            path = str(Path(out_dir) / f"{specs[i].name}_seed{specs[i].seed}.h5")
+            path = str(Path(out_dir) / f"{spec.name}_seed{spec.seed}.h5")
             pack.save(path)
         out[i] = summarize(pack, wall, wall_band, path)

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .backend import _OVERFLOW_ITERATIONS, MjxBatch, WarpBudget
+from .backend import MjxBatch, WarpBudget, track_warp_budgets
 
 NOT_YET = np.iinfo(np.int32).max // 2
 """A step index that is never reached (not released / not pressing)."""
@@ -176,10 +176,7 @@ class ProtocolStepper(MjxBatch):
             qvel = qvel.at[vz_idx].set(jnp.where(released, jnp.maximum(vz, -vcap), vz))
             d = d.replace(qpos=qpos, qvel=qvel)
             if warp:
-                impl = d._impl
-                peak_nefc = jnp.maximum(peak_nefc, jnp.max(impl.nefc))
-                peak_nacon = jnp.maximum(peak_nacon, jnp.max(impl.nacon))
-                iters = iters | (jnp.max(impl.overflow) & _OVERFLOW_ITERATIONS)
+                peak_nefc, peak_nacon, iters = track_warp_budgets(d, peak_nefc, peak_nacon, iters)
             return (d, peak_nefc, peak_nacon, iters), None
 
         zero = jnp.zeros((), jnp.int32)
