@@ -139,20 +139,34 @@ def submit_summaries(pool, packs, folder: Path) -> list:
 
 
 def run_batch(spec: S.PackSpec, nworld: int, impl: str, max_time: float, log=print, pool=None):
-    """Plan, run and finish one batch.
+    """Plan, run and finish one batch of one spec's realizations (through MJX).
 
     Returns:
         (per-world rows without summaries, packs (None: failed), batch info, final qpos (B, nq)).
     """
+    unit_rows, unit_packs, info, qpos = run_units([spec], nworld, impl, max_time, log, pool, merge=False)
+    return unit_rows[0], unit_packs[0], info, qpos
+
+
+def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, pool=None, merge: bool = True,
+              deadline: float | None = None):
+    """Plan the realizations of each spec (a *unit*: one shape/size setting), run them all as
+    one batch and finish their packs. ``merge``: one MuJoCo Warp batch holding every unit's
+    meshes (sim/mjx/units.py, stepped by MuJoCo Warp directly); else (one spec) through MJX.
+
+    Returns:
+        (rows per unit, packs per unit (None: failed), batch info, final qpos (B, nq)).
+    """
     from particula_mj.sim.batch import realization_specs
     from particula_mj.sim.mjx.protocol import finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol
+    from particula_mj.sim.mjx.units import merge_plans
 
     t0 = time.perf_counter()
-    specs = realization_specs(spec, nworld)
     # large batches stage their worlds in the pool (ballistic columns: ~1 s a world of 2500 grains)
-    plan = plan_protocol_batch(specs, impl, map=pool.map if pool is not None and nworld >= 32 else map)
+    mapper = pool.map if pool is not None and nworld * len(specs) >= 32 else map
+    plans = [plan_protocol_batch(realization_specs(s, nworld), impl, map=mapper) for s in specs]
+    plan = merge_plans(plans) if merge else plans[0]
     stepper = new_stepper(plan, impl)
-    t_plan = time.perf_counter() - t0
     chunk_wall = []
     last = [time.perf_counter()]
 
@@ -161,43 +175,52 @@ def run_batch(spec: S.PackSpec, nworld: int, impl: str, max_time: float, log=pri
         chunk_wall.append(now - last[0])
         last[0] = now
 
-    res = run_protocol(stepper, plan, max_time=max_time, on_chunk=on_chunk)
+    last[0] = time.perf_counter()
+    res = run_protocol(stepper, plan, max_time=max_time, on_chunk=on_chunk, deadline=deadline)
     t1 = time.perf_counter()
-    t_plan = t1 - t0 - res.wall["run"]  # planning, staging and the device data's set-up
-    packs = finish_protocol_packs(plan, res, {"mjx": {"impl": impl, "steps": res.steps}}, strict=False)
+    t_plan = t1 - t0 - res.wall["run"]  # planning, staging, the merge and the device data's set-up
+    parts = plan.unit_results(res) if merge else [(plan, res)]
+    packs = [finish_protocol_packs(p, r, {"mjx": {"impl": impl, "steps": res.steps, "merged_units": len(specs)}},
+                                   strict=False) for p, r in parts]
     t_finish = time.perf_counter() - t1
     steady = float(np.median(chunk_wall[1:])) if len(chunk_wall) > 1 else math.nan
-    # the first chunk's excess over a steady chunk: XLA compile and Warp's kernel loads (the
-    # data's own set-up, stepper.start, is before run_protocol's clock and in 'plan_s')
+    # the first chunk's excess over a steady chunk: XLA compile (MJX), Warp's kernel loads and
+    # the CUDA graph's capture
     compile_s = res.wall["first_chunk"] - steady
-    info = {"name": spec.name, "B": nworld, "impl": impl, "grains": plan.pop.n, "steps": res.steps,
+    B = plan.nworld
+    info = {"name": "+".join(s.name for s in specs), "B": B, "units": len(specs), "impl": impl,
+            "stepper": type(stepper).__name__, "grains": plans[0].pop.n, "steps": res.steps,
             "sim_time": res.sim_time, "plan_s": t_plan, "run_s": res.wall["run"], "host_s": res.wall["host"],
             "first_chunk_s": chunk_wall[0] if chunk_wall else math.nan, "steady_chunk_s": steady,
             "compile_s": compile_s, "run_wo_compile_s": res.wall["run"] - compile_s, "finish_s": t_finish,
             "chunk_steps": stepper.chunk_steps, "timestep": plan.opts.timestep, "iterations": plan.opts.iterations,
             "peak_nacon": res.diagnostics["peak_nacon"], "naconmax": stepper.budget.naconmax if stepper.budget else None,
             "peak_nefc": res.diagnostics["peak_nefc"], "njmax": stepper.budget.njmax if stepper.budget else None,
-            "done": int(res.done.sum()), "container": list(plan.pop.container.size),
-            "world_steps_per_s": nworld * stepper.chunk_steps / steady if steady > 0 else math.nan}
-    shape = spec.layers[0].groups[0].shape
-    rows = []
-    for w, (s, pack) in enumerate(zip(specs, packs)):
-        ev = res.worlds[w]["events"]
-        done_t = next((e[1] for e in ev if e[0] == "done"), math.nan)
-        shakes = res.worlds[w].get("shakes", [])
-        rows.append({"world": w, "seed": s.seed, "library_seed": plan.library_seed, "batch": nworld,
-                     "preset": spec.solver.preset, "timestep": plan.opts.timestep, "iterations": plan.opts.iterations,
-                     "max_hull_vertices": shape.max_hull_vertices, "grains": plan.pop.n,
-                     "status": "ok" if pack is not None else res.worlds[w]["phase"],
-                     "sim_time_done": done_t, "shake_time": shakes[-1]["time"] if shakes else math.nan,
-                     "shake_reason": shakes[-1]["reason"] if shakes else "",
-                     "final_max_speed": ev[-1][2] if ev else math.nan, "final_mean_speed": ev[-1][3] if ev else math.nan,
-                     "batch_wall_s": res.wall["run"], "batch_compile_s": compile_s, "batch_steps": res.steps,
-                     "failure": res.worlds[w].get("failure", "")})
-    log(f"  {spec.name} B={nworld}: {info['done']}/{nworld} done, {res.steps} steps ({res.sim_time:.2f} s), run "
-        f"{res.wall['run']:.1f} s (compile ~{compile_s:.1f} s), {info['world_steps_per_s']:.0f} world-steps/s, "
-        f"peak contacts {info['peak_nacon']} of {info['naconmax']}")
-    return rows, packs, info, res.qpos
+            "done": int(res.done.sum()), "container": list(plans[0].pop.container.size),
+            "world_steps_per_s": B * stepper.chunk_steps / steady if steady > 0 else math.nan}
+    unit_rows = []
+    for (p, r), spec in zip(parts, specs):
+        shape = spec.layers[0].groups[0].shape
+        rows = []
+        for w, s in enumerate(p.specs):
+            ev = r.worlds[w]["events"]
+            done_t = next((e[1] for e in ev if e[0] == "done"), math.nan)
+            shakes = r.worlds[w].get("shakes", [])
+            rows.append({"world": w, "seed": s.seed, "library_seed": p.library_seed, "batch": B,
+                         "preset": spec.solver.preset, "timestep": p.opts.timestep, "iterations": p.opts.iterations,
+                         "max_hull_vertices": shape.max_hull_vertices, "grains": p.pop.n,
+                         "status": "ok" if packs[len(unit_rows)][w] is not None else r.worlds[w]["phase"],
+                         "sim_time_done": done_t, "shake_time": shakes[-1]["time"] if shakes else math.nan,
+                         "shake_reason": shakes[-1]["reason"] if shakes else "",
+                         "final_max_speed": ev[-1][2] if ev else math.nan,
+                         "final_mean_speed": ev[-1][3] if ev else math.nan,
+                         "batch_wall_s": res.wall["run"], "batch_compile_s": compile_s, "batch_steps": res.steps,
+                         "failure": r.worlds[w].get("failure", "")})
+        unit_rows.append(rows)
+    log(f"  {info['name']} B={B} ({len(specs)} units): {info['done']}/{B} done, {res.steps} steps "
+        f"({res.sim_time:.2f} s), run {res.wall['run']:.1f} s (first chunk {info['first_chunk_s']:.1f} s), "
+        f"{info['world_steps_per_s']:.0f} world-steps/s, peak contacts {info['peak_nacon']} of {info['naconmax']}")
+    return unit_rows, packs, info, res.qpos
 
 
 # --- the study -----------------------------------------------------------------------------
@@ -262,30 +285,35 @@ def study(out: Path, args, pool, log, pending: Pending) -> None:
         if rows:
             append_rows(path, rows)
     done = {(r["kind"], float(r["amplitude"])) for r in rows}
-    units = [(k, a) for a in args.amplitudes for k in args.kinds if (k, a) not in done]
-    cost: dict[str, float] = {}
-    for kind, amp in units:
-        left = args.deadline - time.time()
-        need = cost.get(kind, args.first_unit_s)
-        if need > left:
-            log(f"  skip {kind} {amp}: ~{need:.0f} s needed, {left:.0f} s left (run again to resume)")
-            continue
-        t = time.perf_counter()
-        spec = paper_spec(kind, amp, args.grains, preset=args.preset)
-        try:
-            batch_rows, packs, info, qpos = run_batch(spec, args.realizations, args.impl, args.max_time, log)
-        except Exception as e:  # noqa: BLE001 - one unit's failure is reported, the sweep goes on
-            log(f"  {kind} {amp}: {type(e).__name__}: {e}")
+    for kind in args.kinds:
+        todo = [a for a in args.amplitudes if (kind, a) not in done]
+        for k in range(0, len(todo), args.units_per_batch):
+            amps = todo[k:k + args.units_per_batch]
+            left = args.deadline - time.time()
+            if left < args.min_batch_s:
+                log(f"  skip {kind} {amps}: {left:.0f} s left (run again to resume)")
+                continue
+            specs = [paper_spec(kind, a, args.grains, preset=args.preset) for a in amps]
+            try:
+                unit_rows, packs, info, qpos = run_units(specs, args.realizations, args.impl, args.max_time, log, pool,
+                                                         merge=args.impl == "warp",
+                                                         deadline=args.deadline - args.finish_reserve_s)
+            except Exception as e:  # noqa: BLE001 - one batch's failure is reported, the sweep goes on
+                log(f"  {kind} {amps}: {type(e).__name__}: {e}")
+                with open(out / "study_batches.jsonl", "a") as f:
+                    f.write(json.dumps({"kind": kind, "amplitudes": amps, "error": f"{type(e).__name__}: {e}"}) + "\n")
+                continue
+            np.savez_compressed(out / "qpos" / f"{kind}_{'_'.join(f'{a:g}' for a in amps)}.npz",
+                                qpos=qpos.astype(np.float32))
             with open(out / "study_batches.jsonl", "a") as f:
-                f.write(json.dumps({"kind": kind, "amplitude": amp, "error": f"{type(e).__name__}: {e}"}) + "\n")
-            continue
-        np.savez_compressed(out / "qpos" / f"{kind}_{amp:g}.npz", qpos=qpos.astype(np.float32))
-        with open(out / "study_batches.jsonl", "a") as f:
-            f.write(json.dumps(dict(info, kind=kind, amplitude=amp)) + "\n")
-        for r in batch_rows:
-            r.update(kind=kind, amplitude=amp)
-        pending.add(batch_rows, submit_summaries(pool, packs, out / "packs"))
-        cost[kind] = time.perf_counter() - t
+                f.write(json.dumps(dict(info, kind=kind, amplitudes=amps)) + "\n")
+            for amp, rows_u, packs_u in zip(amps, unit_rows, packs):
+                if not any(p is not None for p in packs_u):
+                    log(f"  {kind} {amp:g}: no world finished; not recorded (run again)")
+                    continue
+                for r in rows_u:
+                    r.update(kind=kind, amplitude=amp)
+                pending.add(rows_u, submit_summaries(pool, packs_u, out / "packs"))
 
 
 def write_study_table(out: Path, log) -> None:
@@ -488,7 +516,9 @@ def main(argv=None) -> None:
     ap.add_argument("--no-cpu", action="store_true", help="--check without the CPU side")
     ap.add_argument("--resume", default=None, help="a study.csv of an earlier run")
     ap.add_argument("--budget-s", type=float, default=500.0, help="wall seconds for the whole script")
-    ap.add_argument("--first-unit-s", type=float, default=60.0, help="assumed cost of a study unit before one ran")
+    ap.add_argument("--units-per-batch", type=int, default=8, help="study units (amplitudes) merged into one batch")
+    ap.add_argument("--min-batch-s", type=float, default=120.0, help="start a study batch only with this much time left")
+    ap.add_argument("--finish-reserve-s", type=float, default=60.0, help="wall s kept for packs and summaries")
     ap.add_argument("--grains", type=int, default=2500)
     ap.add_argument("--realizations", type=int, default=8)
     ap.add_argument("--check-grains", type=int, default=500)

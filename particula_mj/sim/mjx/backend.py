@@ -158,6 +158,9 @@ class MjxBatch:
         budget: impl='warp' budgets; default :func:`warp_budget`.
         memory_bytes: impl='jax' memory to plan with (see :func:`check_jax_fits`).
         layout: grain layout (default :func:`grain_layout`).
+        world_fields: impl='warp' only: device-model arrays that differ per world, {attribute
+            path: (B, ...) array} (:meth:`.units.MergedPlan.world_fields`); MuJoCo Warp reads
+            them as ``field[world]``.
 
     GPU memory: MuJoCo Warp allocates CUDA memory of its own (graphs, collision scratch) beside
     XLA's; JAX's default grab of 75 % of the GPU at its start made that fail at 1000 Perlin
@@ -167,7 +170,7 @@ class MjxBatch:
 
     def __init__(self, model: mujoco.MjModel, nworld: int, *, impl: str = "jax", chunk_steps: int = 200,
                  budget: WarpBudget | None = None, memory_bytes: int | None = None,
-                 layout: GrainLayout | None = None):
+                 layout: GrainLayout | None = None, world_fields: dict | None = None):
         check_mjx_compatible(model, impl)
         if nworld < 1:
             raise ValueError(f"nworld = {nworld!r}: must be >= 1")
@@ -191,6 +194,14 @@ class MjxBatch:
         self.mx = mjx.put_model(model, impl=impl, device=self._device)
         if impl == "warp":
             self.mx = _quiet_iteration_warnings(self.mx)
+        if world_fields:
+            if impl != "warp":
+                raise ValueError("world_fields: per-world model arrays need impl='warp' (MJX's JAX collision "
+                                 "table is fixed when it traces)")
+            bad = {k: v.shape for k, v in world_fields.items() if v.shape[0] != self.nworld}
+            if bad:
+                raise ValueError(f"world_fields: leading dimension must be nworld = {self.nworld}; got {bad}")
+            self.mx = jax.device_put(self.mx.tree_replace(dict(world_fields)), self._device)
         self._compiled = None
         # the Data argument is donated: the chunk's output reuses its buffers (one copy of the
         # impl='jax' dense Jacobian less)
@@ -361,22 +372,35 @@ class MjxBatch:
                            np.stack(traj) if keep_trajectory else None)
 
     def _check(self, stats: dict, step: int) -> None:
-        bad = np.flatnonzero(~np.asarray(stats["finite"], bool))
-        if bad.size:
-            raise SimulationDiverged(
-                f"world(s) {bad.tolist()[:8]} became NaN/inf by step {step} (impl='{self.impl}'); "
-                "try a smaller timestep, more solver iterations or softer contacts (larger solref)")
-        if self.impl != "warp":
-            return
-        flags = np.bitwise_or.reduce(np.asarray(stats["overflow"], np.int64).ravel())
-        hit = [name for bit, name in _OVERFLOW_BUDGETS.items() if flags & bit]
-        if hit:
-            worlds = np.flatnonzero(np.asarray(stats["overflow"]) & sum(_OVERFLOW_BUDGETS)).tolist()
-            raise BudgetOverflow(
-                f"MuJoCo Warp budget overflow by step {step} in world(s) {worlds[:8]}: {', '.join(hit)}. "
-                f"Budgets: naconmax={self.budget.naconmax} (peak nacon {int(np.max(stats['peak_nacon']))}), "
-                f"njmax={self.budget.njmax} (peak nefc {int(np.max(stats['peak_nefc']))}); raise them "
-                "(warp_budget(contacts_per_grain=...)) and run again")
+        check_chunk_stats(stats, step, self.impl, self.budget)
+
+
+def check_chunk_stats(stats: dict, step: int, impl: str, budget: WarpBudget | None) -> None:
+    """Raise if a chunk's stats ('finite' (B,), and for impl='warp' 'overflow' (B,) bit masks
+    and 'peak_nacon' / 'peak_nefc') show a diverged world or an exhausted budget.
+
+    Raises:
+        SimulationDiverged: a world's state is no longer finite.
+        BudgetOverflow: a MuJoCo Warp budget ran out (the message names it and its peak).
+    """
+    bad = np.flatnonzero(~np.asarray(stats["finite"], bool))
+    if bad.size:
+        raise SimulationDiverged(
+            f"world(s) {bad.tolist()[:8]} became NaN/inf by step {step} (impl='{impl}'); "
+            "try a smaller timestep, more solver iterations or softer contacts (larger solref)")
+    if impl != "warp":
+        return
+    flags = np.bitwise_or.reduce(np.asarray(stats["overflow"], np.int64).ravel())
+    hit = [name for bit, name in _OVERFLOW_BUDGETS.items() if flags & bit]
+    if hit:
+        worlds = np.flatnonzero(np.asarray(stats["overflow"]) & sum(_OVERFLOW_BUDGETS)).tolist()
+        raise BudgetOverflow(
+            f"MuJoCo Warp budget overflow by step {step} in world(s) {worlds[:8]}: {', '.join(hit)}. "
+            f"Budgets: naconmax={budget.naconmax} (peak nacon {int(np.max(stats['peak_nacon']))}), "
+            f"njmax={budget.njmax} (peak nefc {int(np.max(stats['peak_nefc']))}); raise them "
+            "(warp_budget(contacts_per_grain=...)) and run again")
+
+
 
 
 def _quiet_iteration_warnings(mx):
@@ -390,4 +414,4 @@ def _quiet_iteration_warnings(mx):
         return mx
 
 
-__all__ = ["WarpBudget", "warp_budget", "BatchResult", "MjxBatch", "track_warp_budgets"]
+__all__ = ["WarpBudget", "warp_budget", "BatchResult", "MjxBatch", "track_warp_budgets", "check_chunk_stats"]

@@ -119,7 +119,8 @@ def container_frame(qpos: np.ndarray, controls: Controls, layout: GrainLayout) -
     return (pos - t) @ rot
 
 
-def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = None, on_chunk=None) -> ProtocolResult:
+def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = None, on_chunk=None,
+                 deadline: float | None = None) -> ProtocolResult:
     """Run every world of ``plan`` through its spec's protocol (see the module docstring).
 
     Args:
@@ -131,6 +132,8 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
         max_time: simulated seconds before the batch stops (unfinished worlds stay in their
             phase); default: the sum of the phases' own caps.
         on_chunk: optional callable(step, stats, phase) after every chunk.
+        deadline: ``time.time()`` at which the batch stops whatever its worlds' phases (a
+            device call's wall-clock limit); unfinished worlds are reported as such.
 
     Returns:
         The result; worlds that did not finish are reported, not raised.
@@ -139,18 +142,20 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
     from ..monitor import interior_solid_fraction
     from ..settle import SETTLE_CHECKS
 
-    spec = plan.specs[0]
-    opts, pop, B = plan.opts, plan.pop, stepper.nworld
+    spec = plan.specs[0]               # what every world shares: protocol, shaking, lid
+    opts, B = plan.opts, stepper.nworld
     dt = float(stepper.model.opt.timestep)
     ctl = stepper.controls
     lay = stepper.layout
-    v_freeze = FREEZE_SPEED_FACTOR * opts.settle_speed
+    units = [plan.unit(w) for w in range(B)]      # a world's own grains, container and options
+    v_freeze = np.array([FREEZE_SPEED_FACTOR * u.opts.settle_speed for u in units])
+    settle_speed = np.array([u.opts.settle_speed for u in units])
+    max_layer_time = np.array([u.opts.max_layer_time for u in units])
     sh = spec.shaking
-    d_mean = float(pop.diameter.mean())
+    d_mean = np.array([float(u.pop.diameter.mean()) for u in units])
     uses_shake = spec.protocol in ("dense", "compacted")
     uses_lid = spec.uses_lid
-    area = plan.layout.lid_area
-    force = spec.lid.pressure * area if uses_lid else 0.0
+    force = np.array([spec.lid.pressure * u.layout.lid_area if uses_lid else 0.0 for u in units])
     kv_max = -float(stepper.model.actuator_biasprm[ctl.lid_act, 2]) if ctl.lid_act >= 0 else 0.0
     S, L = stepper.segments, stepper.segment_steps
     k = len(ctl.shake_act)
@@ -159,7 +164,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
         names = [j.removeprefix("container_") for j in plan.shakers[0].joints]
         perm = np.array([names.index(kind) for kind in ctl.shake_kind])
     if max_time is None:
-        max_time = len(plan.beds) * opts.max_layer_time + (sh.duration + opts.max_layer_time if uses_shake else 0) \
+        max_time = len(plan.beds) * max_layer_time.max() + (sh.duration + max_layer_time.max() if uses_shake else 0) \
             + (LID_RAMP + spec.lid.press_time if uses_lid else 0)
     max_steps = int(math.ceil(max_time / dt))
 
@@ -188,9 +193,9 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
     history: list[tuple[list, list]] = [([], []) for _ in range(B)]
     speeds = np.full((B, 2), np.nan)          # fastest grain, fastest chunk-mean speed (m/s)
 
-    def interior(qpos):
+    def interior(w, qpos):
         pos = container_frame(qpos, ctl, lay)
-        return interior_solid_fraction(pop.container, pos, plan.volumes).solid_fraction
+        return interior_solid_fraction(units[w].pop.container, pos, units[w].volumes).solid_fraction
 
     def begin(w, now, qpos):
         """Start world w's current task (or finish the world after the last)."""
@@ -207,11 +212,11 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             phase[w] = POUR
         elif kind == "shake":
             phase[w] = SHAKE
-            history[w] = ([0.0], [interior(qpos)])
+            history[w] = ([0.0], [interior(w, qpos)])
         else:
             top = float(np.max(qpos[lay.qposadr + 2] + lay.rbound))
-            hold[w, ctl.lid_qadr] = top + LID_GAP * d_mean - plan.layout.lid_park_height
-            lid_start[w], lid_force[w] = now + 1, force
+            hold[w, ctl.lid_qadr] = top + LID_GAP * d_mean[w] - units[w].layout.lid_park_height
+            lid_start[w], lid_force[w] = now + 1, force[w]
             t_phase[w] = now + 1
             phase[w] = PRESS
 
@@ -233,6 +238,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
     wall = {"first_chunk": math.nan, "run": 0.0, "host": 0.0}
     peaks = {"peak_nacon": 0, "peak_nefc": 0, "chunks": 0}
     t_run = time.perf_counter()
+    stopped_by = f"batch cap {max_time:.3g} s"
     last_pos = hold[:, lay.qposadr[:, None] + np.arange(3)]
     while True:
         targets = np.repeat(cur[:, None, :], S + 1, axis=1)
@@ -268,18 +274,18 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             age = (now - t_phase[w]) * dt
             if p == POUR:
                 if now >= check_from[w]:
-                    calm[w] = calm[w] + 1 if speed[w] < v_freeze else 0
+                    calm[w] = calm[w] + 1 if speed[w] < v_freeze[w] else 0
                     if calm[w] >= REST_CHUNKS:
                         next_task(w, now, qpos[w])
                         continue
-                if age > opts.max_layer_time:
+                if age > max_layer_time[w]:
                     finish(w, now, qpos[w], FAILED,
                            f"layer '{plan.beds[tasks[task[w]][1]].name}': not at rest after {age:.2f} s simulated (fastest grain "
-                           f"{speed[w]:.3g} m/s, freezing below {v_freeze:.3g} m/s)")
+                           f"{speed[w]:.3g} m/s, freezing below {v_freeze[w]:.3g} m/s)")
             elif p == SHAKE:
                 times, values = history[w]
                 times.append(age)
-                values.append(interior(qpos[w]))
+                values.append(interior(w, qpos[w]))
                 rise = _plateau(times, values, sh.plateau_window, sh.plateau_tolerance)
                 plateau = rise is not None and rise < sh.plateau_tolerance
                 if plateau or age >= sh.duration - 0.5 * dt:
@@ -289,18 +295,18 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             elif p == HOME:
                 phase[w], t_phase[w], calm[w] = SETTLE, now, 0
             elif p == SETTLE:
-                calm[w] = calm[w] + 1 if speed[w] < v_freeze else 0
+                calm[w] = calm[w] + 1 if speed[w] < v_freeze[w] else 0
                 if calm[w] >= REST_CHUNKS and age >= 0.1:
                     worlds[w]["shakes"][-1]["settle_time"] = age
                     next_task(w, now, qpos[w])
-                elif age > opts.max_layer_time:
+                elif age > max_layer_time[w]:
                     finish(w, now, qpos[w], FAILED, f"settling after shaking: not at rest after {age:.2f} s simulated "
-                           f"(fastest grain {speed[w]:.3g} m/s, freezing below {v_freeze:.3g} m/s)")
+                           f"(fastest grain {speed[w]:.3g} m/s, freezing below {v_freeze[w]:.3g} m/s)")
             elif p == PRESS:
                 f = age / LID_RAMP
                 fade = max(stepper.lid_hold_damping, math.exp(-max(0.0, f - 1.0)))
-                lid_still = abs(kv_max * fade * float(stats["lid_speed"][w])) < LID_FORCE_TOLERANCE * force
-                calm[w] = calm[w] + 1 if speed[w] < opts.settle_speed and lid_still else 0
+                lid_still = abs(kv_max * fade * float(stats["lid_speed"][w])) < LID_FORCE_TOLERANCE * force[w]
+                calm[w] = calm[w] + 1 if speed[w] < settle_speed[w] and lid_still else 0
                 if calm[w] >= SETTLE_CHECKS and age >= LID_RAMP + LID_HOLD:
                     worlds[w]["lid"] = {"time": age, "at_rest": True}
                     next_task(w, now, qpos[w])
@@ -313,10 +319,13 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             on_chunk(now, stats, phase.copy())
         if np.isin(phase, (DONE, FAILED)).all() or now >= max_steps:
             break
+        if deadline is not None and time.time() >= deadline:
+            stopped_by = "the wall-clock deadline"
+            break
     wall["run"] = time.perf_counter() - t_run
     for w in range(B):
         if phase[w] not in (DONE, FAILED):
-            worlds[w]["failure"] = (f"not finished after {now * dt:.2f} s simulated (batch cap {max_time:.3g} s), "
+            worlds[w]["failure"] = (f"not finished after {now * dt:.2f} s simulated ({stopped_by}), "
                                     f"phase '{PHASE_NAMES[phase[w]]}'")
         worlds[w]["phase"] = PHASE_NAMES[phase[w]]
     return ProtocolResult(qpos, phase, now, now * dt, worlds, wall, peaks)
@@ -361,6 +370,7 @@ class ProtocolPlan:
         vcap: fall-speed cap, m/s. shakers: per world a Shaker drawing its targets from its
             own spec's seed (None without shaking). volumes: (n,) collided volumes, m^3.
         column_top: z of the staged column's top, m.
+        mjspec: the scene's ``mujoco.MjSpec`` (what :mod:`.units` merges shape libraries into).
     """
 
     specs: list
@@ -375,10 +385,16 @@ class ProtocolPlan:
     shakers: list | None
     volumes: np.ndarray
     column_top: float
+    mjspec: Any = None
 
     @property
     def nworld(self) -> int:
         return len(self.specs)
+
+    def unit(self, world: int) -> "ProtocolPlan":
+        """The plan that holds world ``world``'s grains, container and options: this one
+        (a merged batch, :class:`.units.MergedPlan`, answers with the world's own unit)."""
+        return self
 
     @property
     def library_seed(self) -> int:
@@ -459,13 +475,17 @@ def plan_protocol_batch(specs, impl: str, map=map) -> ProtocolPlan:
         shakers = [replace(shaker, rng=np.random.default_rng(np.random.SeedSequence([int(s.seed), 2])))
                    for s in specs]
     volumes = collision_volumes(pop.shapes, pop.shape_id, pop.diameter)
-    return ProtocolPlan(specs, pop, opts, layout, sim, model, qpos, beds, vcap, shakers, volumes, z)
+    return ProtocolPlan(specs, pop, opts, layout, sim, model, qpos, beds, vcap, shakers, volumes, z, mjs)
 
 
-def new_stepper(plan: ProtocolPlan, impl: str, chunk_time: float = 0.05,
-                budget: WarpBudget | None = None) -> ProtocolStepper:
+def new_stepper(plan, impl: str, chunk_time: float = 0.05, budget: WarpBudget | None = None):
     """The device stepper for ``plan``: a segment is one shaking step (1 / shaking.frequency,
-    in whole timesteps), a chunk about ``chunk_time`` s of whole segments."""
+    in whole timesteps), a chunk about ``chunk_time`` s of whole segments.
+
+    A :class:`ProtocolPlan` is stepped through MJX (:class:`~.stepper.ProtocolStepper`); a
+    merged plan of several units (:class:`.units.MergedPlan`, impl='warp' only) by MuJoCo Warp
+    directly with its per-world model arrays (:class:`.warp_stepper.WarpProtocolStepper`).
+    """
     from ..compaction import LID_HOLD_DAMPING, LID_RAMP
 
     dt = plan.opts.timestep
@@ -473,9 +493,16 @@ def new_stepper(plan: ProtocolPlan, impl: str, chunk_time: float = 0.05,
     seg = max(1, int(round(1.0 / spec.shaking.frequency / dt))) if spec.uses_shaker else \
         max(1, int(round(chunk_time / dt)))
     segments = max(1, int(round(chunk_time / (seg * dt))))
-    return ProtocolStepper(plan.mjx_model, plan.nworld, impl=impl, segment_steps=seg, segments=segments,
-                                  lid_ramp_steps=int(round(LID_RAMP / dt)), lid_hold_damping=LID_HOLD_DAMPING,
-                                  budget=budget)
+    kw = dict(segment_steps=seg, segments=segments, lid_ramp_steps=int(round(LID_RAMP / dt)),
+              lid_hold_damping=LID_HOLD_DAMPING, budget=budget)
+    if hasattr(plan, "world_fields"):
+        if impl != "warp":
+            raise ValueError(f"impl = {impl!r}: a merged batch of several shape libraries runs on impl='warp' only "
+                             "(MJX's JAX collision table is fixed when it traces)")
+        from .warp_stepper import WarpProtocolStepper
+
+        return WarpProtocolStepper(plan.mjx_model, plan.nworld, world_fields=plan.world_fields(), **kw)
+    return ProtocolStepper(plan.mjx_model, plan.nworld, impl=impl, **kw)
 
 
 def finish_protocol_packs(plan: ProtocolPlan, result: ProtocolResult, provenance: dict | None = None,

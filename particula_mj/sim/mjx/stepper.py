@@ -109,14 +109,16 @@ class ProtocolStepper(MjxBatch):
         lid_ramp_steps: steps over which the lid force rises.
         lid_hold_damping: fraction of the lid's damping kept once the force is applied.
         budget: impl='warp' budgets (default :func:`~.backend.warp_budget`).
+        world_fields: per-world device-model arrays (see :class:`~.backend.MjxBatch`).
         model_argument: pass the device model to the jitted chunk as an argument (True) rather
             than closing over it, which would embed its arrays in the program as constants.
     """
 
     def __init__(self, model: mujoco.MjModel, nworld: int, *, impl: str = "warp", segment_steps: int = 50,
                  segments: int = 1, lid_ramp_steps: int = 200, lid_hold_damping: float = 0.1,
-                 budget: WarpBudget | None = None, model_argument: bool = True):
-        super().__init__(model, nworld, impl=impl, chunk_steps=int(segment_steps) * int(segments), budget=budget)
+                 budget: WarpBudget | None = None, model_argument: bool = True, world_fields: dict | None = None):
+        super().__init__(model, nworld, impl=impl, chunk_steps=int(segment_steps) * int(segments), budget=budget,
+                         world_fields=world_fields)
         jax = self._jax
         self.segment_steps, self.segments = int(segment_steps), int(segments)
         self.controls = Controls.of(model)

@@ -1,0 +1,118 @@
+"""Several shape libraries in one MuJoCo Warp batch (sim/mjx/units.py, sim/mjx/warp_stepper.py).
+
+The merge itself (one host model with every unit's meshes, refusals) needs only MuJoCo. The
+stepping tests need ``warp-lang`` (MuJoCo Warp's kernels also run on a CPU, slowly) and are
+skipped where it is not installed (the CI machine); they compare exactly: a world of a
+merged batch must follow the same trajectory as in its own unit's batch, and the direct
+MuJoCo Warp stepper the same as MJX's.
+"""
+
+import importlib.util
+import sys
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks" / "gpu"))
+from dense_study import paper_spec  # noqa: E402
+
+from particula_mj.sim.batch import realization_specs  # noqa: E402
+from particula_mj.sim.mjx.protocol import new_stepper, plan_protocol_batch, run_protocol  # noqa: E402
+from particula_mj.sim.mjx.staging import grain_layout  # noqa: E402
+from particula_mj.sim.mjx.units import PREFIX, merge_plans, mesh_map  # noqa: E402
+
+needs_warp = pytest.mark.skipif(importlib.util.find_spec("warp") is None,
+                                reason="needs warp-lang (MuJoCo Warp's CPU kernels)")
+N = 20
+
+
+@pytest.fixture(scope="module")
+def plans():
+    return [plan_protocol_batch(realization_specs(paper_spec("monodisperse", a, N, preset="fast"), 2), "jax")
+            for a in (0.2, 0.6)]
+
+
+def test_merged_model_holds_every_units_meshes_in_their_own_frames(plans):
+    merged = merge_plans(plans)
+    assert merged.nworld == 4 and merged.unit_of.tolist() == [0, 0, 1, 1]
+    m = merged.mjx_model
+    assert m.nmesh == sum(p.mjx_model.nmesh for p in plans)
+    assert np.array_equal(merged.staged_qpos, np.concatenate([p.staged_qpos for p in plans]))
+    for k, p in enumerate(plans):
+        ids = mesh_map(m, p.mjx_model, k)
+        for g in np.flatnonzero(ids >= 0):
+            own = int(p.mjx_model.geom_dataid[g])
+            a, n = int(p.mjx_model.mesh_vertadr[own]), int(p.mjx_model.mesh_vertnum[own])
+            b, n2 = int(m.mesh_vertadr[ids[g]]), int(m.mesh_vertnum[ids[g]])
+            # the same vertices compiled the same way: the unit's geom frame fits the merged mesh
+            assert n == n2
+            np.testing.assert_array_equal(p.mjx_model.mesh_vert[a:a + n], m.mesh_vert[b:b + n])
+    name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_MESH, int(m.nmesh) - 1)
+    assert name.startswith(PREFIX.format(1))
+
+
+def test_units_that_cannot_share_a_batch_are_refused(plans):
+    mono, lognormal = (plan_protocol_batch(realization_specs(paper_spec(kind, 0.2, 80, preset="fast"), 1), "jax")
+                       for kind in ("monodisperse", "lognormal"))
+    with pytest.raises(ValueError, match="timestep"):        # the preset's dt follows the smallest grain
+        merge_plans([mono, lognormal])
+    with pytest.raises(ValueError, match="by more than the grains"):  # 20 grains against 80
+        merge_plans([plans[0], mono])
+    compacted = plan_protocol_batch(realization_specs(
+        paper_spec("monodisperse", 0.2, N, preset="fast", protocol="compacted"), 2), "jax")
+    with pytest.raises(ValueError, match="differs from unit 0's by more than the grains"):
+        merge_plans([plans[0], compacted])
+    with pytest.raises(ValueError, match="impl='warp' only"):
+        new_stepper(merge_plans(plans), "jax")
+
+
+@needs_warp
+def test_a_merged_world_follows_its_own_units_trajectory(plans):
+    """Bit-identical on MuJoCo Warp's CPU kernels: merged batch vs each unit alone vs MJX."""
+    T = 0.2
+    merged = merge_plans(plans)
+    res = run_protocol(new_stepper(merged, "warp"), merged, max_time=T)
+    alone = []
+    for p in plans:
+        one = merge_plans([p])
+        alone.append(run_protocol(new_stepper(one, "warp"), one, max_time=T).qpos)
+    lay = grain_layout(merged.mjx_model)
+    cols = lay.qposadr[:, None] + np.arange(7)
+    moved = np.abs(res.qpos[:, cols] - merged.staged_qpos[:, cols]).max()
+    assert moved > 0.01                                    # the grains did fall
+    np.testing.assert_array_equal(res.qpos[:, cols], np.concatenate(alone)[:, cols])
+    units_differ = np.abs(alone[0][:, cols] - alone[1][:, cols]).max()
+    assert units_differ > 1e-3                             # so the comparison can fail
+    mjx = run_protocol(new_stepper(plans[0], "warp"), plans[0], max_time=T).qpos
+    np.testing.assert_array_equal(mjx[:, cols], alone[0][:, cols])
+
+
+@needs_warp
+def test_per_world_fields_are_what_mujoco_warps_put_model_makes_of_each_unit(plans):
+    """The fast comparison (MjModel attributes) against the oracle: MuJoCo Warp's own
+    put_model of every unit, every array field compared."""
+    import dataclasses
+
+    import warp as wp
+    from mujoco.mjx.third_party import mujoco_warp as mjw
+
+    merged = merge_plans(plans)
+    fields = merged.world_fields()
+    with wp.ScopedDevice("cpu"):
+        base = mjw.put_model(merged.mjx_model)
+        units = [mjw.put_model(p.mjx_model) for p in plans]
+    for f in dataclasses.fields(base):
+        ref = getattr(base, f.name)
+        if not isinstance(ref, wp.array) or f.name == "geom_dataid":
+            continue
+        vals = [getattr(u, f.name).numpy() for u in units]
+        if any(v.shape != ref.numpy().shape for v in vals) or all(np.array_equal(v, vals[0]) for v in vals):
+            continue                             # mesh storage, or the same in every unit
+        if f.name in ("dof_length",):            # read only by sleeping (units.NOT_PER_WORLD)
+            continue
+        assert f.name in fields, f"{f.name} differs between units but is not per world"
+        for w, k in enumerate(merged.unit_of):
+            mine = fields[f.name][w].astype(vals[k].dtype).reshape(vals[k].shape[1:])  # as the stepper stores it
+            np.testing.assert_array_equal(mine, vals[k][0])
