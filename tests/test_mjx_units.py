@@ -116,3 +116,21 @@ def test_per_world_fields_are_what_mujoco_warps_put_model_makes_of_each_unit(pla
         for w, k in enumerate(merged.unit_of):
             mine = fields[f.name][w].astype(vals[k].dtype).reshape(vals[k].shape[1:])  # as the stepper stores it
             np.testing.assert_array_equal(mine, vals[k][0])
+
+
+@needs_warp
+def test_a_batch_stopped_by_its_deadline_resumes_where_it_stood(plans):
+    """A checkpoint taken at the wall-clock deadline, resumed on a fresh stepper of a fresh
+    plan of the same specs, continues the run exactly (Warp's CPU kernels)."""
+    T = 0.2
+    whole = merge_plans(plans)
+    ref = run_protocol(new_stepper(whole, "warp"), whole, max_time=T)
+    first = merge_plans(plans)
+    stopped = run_protocol(new_stepper(first, "warp"), first, max_time=T, deadline=0.0)  # stops after one chunk
+    assert stopped.checkpoint is not None and 0 < stopped.steps < ref.steps
+    assert all("wall-clock deadline" in w["failure"] for w in stopped.worlds)
+    again = merge_plans([plan_protocol_batch(p.specs, "jax") for p in plans])
+    resumed = run_protocol(new_stepper(again, "warp"), again, max_time=T, resume=stopped.checkpoint)
+    assert resumed.steps == ref.steps and resumed.checkpoint is None
+    assert [w.get("failure") for w in resumed.worlds] == [w.get("failure") for w in ref.worlds]
+    np.testing.assert_array_equal(resumed.qpos, ref.qpos)

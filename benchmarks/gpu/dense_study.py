@@ -38,13 +38,16 @@ import csv
 import json
 import math
 import os
+import pickle
 import sys
+import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
 
+os.environ.setdefault("XLA_PYTHON_CLIENT_PREALLOCATE", "false")  # MuJoCo Warp allocates beside JAX
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
@@ -144,18 +147,21 @@ def run_batch(spec: S.PackSpec, nworld: int, impl: str, max_time: float, log=pri
     Returns:
         (per-world rows without summaries, packs (None: failed), batch info, final qpos (B, nq)).
     """
-    unit_rows, unit_packs, info, qpos = run_units([spec], nworld, impl, max_time, log, pool, merge=False)
+    unit_rows, unit_packs, info, qpos, _ = run_units([spec], nworld, impl, max_time, log, pool, merge=False)
     return unit_rows[0], unit_packs[0], info, qpos
 
 
 def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, pool=None, merge: bool = True,
-              deadline: float | None = None):
+              deadline: float | None = None, resume: dict | None = None, before_run=None):
     """Plan the realizations of each spec (a *unit*: one shape/size setting), run them all as
     one batch and finish their packs. ``merge``: one MuJoCo Warp batch holding every unit's
     meshes (sim/mjx/units.py, stepped by MuJoCo Warp directly); else (one spec) through MJX.
+    ``deadline`` (time.time()): stop there and return the batch's checkpoint instead of packs;
+    ``resume``: such a checkpoint. ``before_run``: called after planning, before stepping.
 
     Returns:
-        (rows per unit, packs per unit (None: failed), batch info, final qpos (B, nq)).
+        (rows per unit, packs per unit (None: failed), batch info, final qpos (B, nq),
+        checkpoint or None).
     """
     from particula_mj.sim.batch import realization_specs
     from particula_mj.sim.mjx.protocol import finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol
@@ -167,6 +173,8 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     plans = [plan_protocol_batch(realization_specs(s, nworld), impl, map=mapper) for s in specs]
     plan = merge_plans(plans) if merge else plans[0]
     stepper = new_stepper(plan, impl)
+    if before_run is not None:
+        before_run()
     chunk_wall = []
     last = [time.perf_counter()]
 
@@ -176,10 +184,17 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
         last[0] = now
 
     last[0] = time.perf_counter()
-    res = run_protocol(stepper, plan, max_time=max_time, on_chunk=on_chunk, deadline=deadline)
+    res = run_protocol(stepper, plan, max_time=max_time, on_chunk=on_chunk, deadline=deadline, resume=resume)
     t1 = time.perf_counter()
     t_plan = t1 - t0 - res.wall["run"]  # planning, staging, the merge and the device data's set-up
     parts = plan.unit_results(res) if merge else [(plan, res)]
+    if res.checkpoint is not None:      # stopped by the deadline: nothing is finished yet
+        log(f"  {'+'.join(s.name for s in specs)}: stopped at {res.sim_time:.2f} s simulated by the deadline, "
+            f"{int(res.done.sum())}/{plan.nworld} done; checkpoint kept")
+        return None, None, {"sim_time": res.sim_time, "run_s": res.wall["run"], "plan_s": t1 - t0 - res.wall["run"],
+                            "steps": res.steps, "chunks": len(chunk_wall), "first_chunk_s": res.wall["first_chunk"],
+                            "steady_chunk_s": float(np.median(chunk_wall[1:])) if len(chunk_wall) > 1 else math.nan,
+                            "B": plan.nworld}, res.qpos, res.checkpoint
     packs = [finish_protocol_packs(p, r, {"mjx": {"impl": impl, "steps": res.steps, "merged_units": len(specs)}},
                                    strict=False) for p, r in parts]
     t_finish = time.perf_counter() - t1
@@ -220,7 +235,7 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     log(f"  {info['name']} B={B} ({len(specs)} units): {info['done']}/{B} done, {res.steps} steps "
         f"({res.sim_time:.2f} s), run {res.wall['run']:.1f} s (first chunk {info['first_chunk_s']:.1f} s), "
         f"{info['world_steps_per_s']:.0f} world-steps/s, peak contacts {info['peak_nacon']} of {info['naconmax']}")
-    return unit_rows, packs, info, res.qpos
+    return unit_rows, packs, info, res.qpos, None
 
 
 # --- the study -----------------------------------------------------------------------------
@@ -294,15 +309,27 @@ def study(out: Path, args, pool, log, pending: Pending) -> None:
                 log(f"  skip {kind} {amps}: {left:.0f} s left (run again to resume)")
                 continue
             specs = [paper_spec(kind, a, args.grains, preset=args.preset) for a in amps]
+            ckpt = out / f"checkpoint_{kind}_{'_'.join(f'{a:g}' for a in amps)}_{args.realizations}_{args.preset}.pkl"
+            resume = pickle.loads(ckpt.read_bytes()) if ckpt.is_file() else None
+            if resume is not None:
+                log(f"  {kind} {amps}: resuming from {resume['step']} steps")
             try:
-                unit_rows, packs, info, qpos = run_units(specs, args.realizations, args.impl, args.max_time, log, pool,
-                                                         merge=args.impl == "warp",
-                                                         deadline=args.deadline - args.finish_reserve_s)
+                unit_rows, packs, info, qpos, checkpoint = run_units(
+                    specs, args.realizations, args.impl, args.max_time, log, pool, merge=args.impl == "warp",
+                    deadline=args.deadline - args.finish_reserve_s, resume=resume, before_run=args.wait_warm_up)
             except Exception as e:  # noqa: BLE001 - one batch's failure is reported, the sweep goes on
                 log(f"  {kind} {amps}: {type(e).__name__}: {e}")
                 with open(out / "study_batches.jsonl", "a") as f:
                     f.write(json.dumps({"kind": kind, "amplitudes": amps, "error": f"{type(e).__name__}: {e}"}) + "\n")
                 continue
+            if checkpoint is not None:
+                tmp = ckpt.with_suffix(".part")
+                tmp.write_bytes(pickle.dumps(checkpoint))
+                tmp.replace(ckpt)
+                with open(out / "study_batches.jsonl", "a") as f:
+                    f.write(json.dumps(dict(info, kind=kind, amplitudes=amps, stopped="deadline"), default=float) + "\n")
+                continue
+            ckpt.unlink(missing_ok=True)
             np.savez_compressed(out / "qpos" / f"{kind}_{'_'.join(f'{a:g}' for a in amps)}.npz",
                                 qpos=qpos.astype(np.float32))
             with open(out / "study_batches.jsonl", "a") as f:
@@ -505,6 +532,25 @@ def finish_cpu_rate(out: Path, args, procs: list, log) -> None:
         f"phases {[r['phase'] for r in rates]}")
 
 
+def warm_up(args, log) -> None:
+    """Build MuJoCo Warp's kernels on a tiny merged batch (30 grains, two units, one world
+    each, two chunks) while the study plans its first batch: on a fresh machine the builds
+    take minutes; they are cached on disk for the rest of the machine's life."""
+    t = time.perf_counter()
+    try:
+        from particula_mj.sim.mjx.protocol import new_stepper, plan_protocol_batch, run_protocol
+        from particula_mj.sim.mjx.units import merge_plans
+
+        kind = args.kinds[0] if args.kinds else "monodisperse"
+        plans = [plan_protocol_batch([paper_spec(kind, a, 30, preset=args.preset)], args.impl) for a in (0.0, 0.2)]
+        plan = merge_plans(plans)
+        stepper = new_stepper(plan, args.impl)
+        run_protocol(stepper, plan, max_time=2.5 * stepper.chunk_steps * plan.opts.timestep)
+        log(f"warm-up: kernels built in {time.perf_counter() - t:.1f} s")
+    except Exception as e:  # noqa: BLE001 - the study builds them itself then
+        log(f"warm-up failed after {time.perf_counter() - t:.1f} s: {type(e).__name__}: {e}")
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="dense_study_out")
@@ -532,6 +578,7 @@ def main(argv=None) -> None:
     ap.add_argument("--full-batch-max", type=int, default=64, help="larger throughput batches run --partial-time only")
     ap.add_argument("--partial-time", type=float, default=1.0, help="simulated s of a partial throughput batch")
     ap.add_argument("--summarize-throughput", action="store_true", help="porosity of throughput packs (B <= 64)")
+    ap.add_argument("--no-warm-up", action="store_true", help="no kernel warm-up thread beside the first planning")
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args(argv)
     args.impl = args.impl or default_impl()
@@ -540,6 +587,7 @@ def main(argv=None) -> None:
         args.amplitudes, args.workers = args.amplitudes[:2], 2
     args.deadline = time.time() + args.budget_s
     args._pending = []
+    args.wait_warm_up = None
     out = Path(args.out)
     (out / "qpos").mkdir(parents=True, exist_ok=True)
     logf = open(out / "log.txt", "a")
@@ -552,6 +600,10 @@ def main(argv=None) -> None:
     log(f"dense_study {' '.join(sys.argv[1:])}: impl={args.impl}, {os.cpu_count()} CPUs")
     import multiprocessing as mp
 
+    if args.study and args.impl == "warp" and not args.no_warm_up:
+        th = threading.Thread(target=warm_up, args=(args, log), daemon=True)
+        th.start()
+        args.wait_warm_up = th.join
     cpu_procs = start_cpu_rate(out, args) if args.cpu_rate > 0 else []
     pool = ProcessPoolExecutor(args.workers, mp_context=mp.get_context("spawn"))
     try:

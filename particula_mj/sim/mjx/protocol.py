@@ -27,6 +27,7 @@ says why and suggests backend 'cpu'.
 
 from __future__ import annotations
 
+import copy
 import math
 import time
 from dataclasses import dataclass, field, replace
@@ -85,6 +86,8 @@ class ProtocolResult:
         wall: seconds: 'first_chunk' (JIT and kernel builds included), 'run' (all chunks),
             'host' (the host's share: rest tests, plateau measure).
         diagnostics: peak contacts / rows, chunks.
+        checkpoint: where a batch stopped by its wall-clock deadline stands (``run_protocol``'s
+            ``resume``); None otherwise.
     """
 
     qpos: np.ndarray
@@ -94,6 +97,7 @@ class ProtocolResult:
     worlds: list[dict]
     wall: dict[str, float]
     diagnostics: dict[str, Any] = field(default_factory=dict)
+    checkpoint: dict | None = None
 
     @property
     def done(self) -> np.ndarray:
@@ -120,7 +124,7 @@ def container_frame(qpos: np.ndarray, controls: Controls, layout: GrainLayout) -
 
 
 def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = None, on_chunk=None,
-                 deadline: float | None = None) -> ProtocolResult:
+                 deadline: float | None = None, resume: dict | None = None) -> ProtocolResult:
     """Run every world of ``plan`` through its spec's protocol (see the module docstring).
 
     Args:
@@ -133,7 +137,11 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             phase); default: the sum of the phases' own caps.
         on_chunk: optional callable(step, stats, phase) after every chunk.
         deadline: ``time.time()`` at which the batch stops whatever its worlds' phases (a
-            device call's wall-clock limit); unfinished worlds are reported as such.
+            device call's wall-clock limit); unfinished worlds are reported as such and the
+            result carries a ``checkpoint``.
+        resume: a result's ``checkpoint`` (of the same plan, re-planned from the same specs):
+            go on from there (the device state, every world's phase and clock, the shakers'
+            random streams; the solver's warm start is lost).
 
     Returns:
         The result; worlds that did not finish are reported, not raised.
@@ -232,14 +240,29 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
         if message:
             worlds[w]["failure"] = message
 
-    for w in range(B):
-        begin(w, 0, hold[w])
-    stepper.start(hold)
-    wall = {"first_chunk": math.nan, "run": 0.0, "host": 0.0}
     peaks = {"peak_nacon": 0, "peak_nefc": 0, "chunks": 0}
+    last_pos = hold[:, lay.qposadr[:, None] + np.arange(3)]
+    if resume is None:
+        for w in range(B):
+            begin(w, 0, hold[w])
+        stepper.start(hold)
+    else:
+        if resume["state"]["hold"].shape != hold.shape:
+            raise ValueError(f"resume: a checkpoint of {resume['state']['hold'].shape[0]} worlds for a plan of {B}")
+        arrays = {"hold": hold, "release": release, "frozen": frozen, "phase": phase, "task": task,
+                  "t_phase": t_phase, "check_from": check_from, "calm": calm, "cur": cur,
+                  "lid_start": lid_start, "lid_force": lid_force, "speeds": speeds, "last_pos": last_pos}
+        for name, value in resume["state"].items():
+            arrays[name][...] = value
+        worlds[:], history[:] = resume["worlds"], resume["history"]
+        peaks.update(resume["peaks"])
+        for sh_, st in zip(plan.shakers or [], resume["shaker_states"]):
+            sh_.rng.bit_generator.state = st
+        stepper.restore(resume["device"], resume["step"])
+    wall = {"first_chunk": math.nan, "run": 0.0, "host": 0.0}
     t_run = time.perf_counter()
     stopped_by = f"batch cap {max_time:.3g} s"
-    last_pos = hold[:, lay.qposadr[:, None] + np.arange(3)]
+    checkpoint = None
     while True:
         targets = np.repeat(cur[:, None, :], S + 1, axis=1)
         for w in np.flatnonzero(phase == SHAKE):
@@ -321,6 +344,12 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             break
         if deadline is not None and time.time() >= deadline:
             stopped_by = "the wall-clock deadline"
+            checkpoint = copy.deepcopy({"step": now, "device": stepper.snapshot(), "worlds": worlds, "history": history,
+                          "peaks": dict(peaks), "shaker_states": [x.rng.bit_generator.state for x in plan.shakers or []],
+                          "state": {"hold": hold, "release": release, "frozen": frozen, "phase": phase, "task": task,
+                                    "t_phase": t_phase, "check_from": check_from, "calm": calm, "cur": cur,
+                                    "lid_start": lid_start, "lid_force": lid_force, "speeds": speeds,
+                                    "last_pos": last_pos}})
             break
     wall["run"] = time.perf_counter() - t_run
     for w in range(B):
@@ -328,7 +357,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             worlds[w]["failure"] = (f"not finished after {now * dt:.2f} s simulated ({stopped_by}), "
                                     f"phase '{PHASE_NAMES[phase[w]]}'")
         worlds[w]["phase"] = PHASE_NAMES[phase[w]]
-    return ProtocolResult(qpos, phase, now, now * dt, worlds, wall, peaks)
+    return ProtocolResult(qpos, phase, now, now * dt, worlds, wall, peaks, checkpoint)
 
 
 

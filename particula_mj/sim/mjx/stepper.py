@@ -200,6 +200,18 @@ class ProtocolStepper(MjxBatch):
         self.data = self.init(qpos)
         self.step = 0
 
+    def snapshot(self) -> dict[str, np.ndarray]:
+        """The device state now, for a checkpoint: qpos, qvel, act and qacc_warmstart (B, ...)."""
+        return {k: np.asarray(getattr(self.data, k)) for k in ("qpos", "qvel", "act", "qacc_warmstart")}
+
+    def restore(self, state: dict, step: int) -> None:
+        """Set the state of :meth:`snapshot` and the step counter."""
+        jnp = self._jax.numpy
+        d = self.init(state["qpos"], state["qvel"])
+        self.data = d.replace(act=jnp.asarray(state["act"], d.act.dtype),
+                              qacc_warmstart=jnp.asarray(state["qacc_warmstart"], d.qacc_warmstart.dtype))
+        self.step = int(step)
+
     def chunk(self, inp: ChunkInputs, vcap: float) -> dict:
         """Advance every world one chunk.
 

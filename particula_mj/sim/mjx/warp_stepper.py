@@ -29,6 +29,8 @@ from .checks import check_mjx_compatible
 from .staging import grain_layout
 from .stepper import ChunkInputs, Controls
 
+STATE = ("qpos", "qvel", "act", "qacc_warmstart")
+"""The Data arrays a checkpoint holds."""
 LID_OWNER, OTHER_OWNER = -2, -1
 """Owner codes of qpos/dof entries that belong to no grain: the lid's joint, anything else
 (the container's joints)."""
@@ -207,6 +209,17 @@ class WarpProtocolStepper:
         if self.model.na:
             self.d.act.zero_()
         self.step = 0
+
+    def snapshot(self) -> dict[str, np.ndarray]:
+        """The device state now, for a checkpoint: qpos (B, nq), qvel (B, nv), act (B, na) and
+        the solver's warm start qacc_warmstart (B, nv)."""
+        return {k: getattr(self.d, k).numpy().copy() for k in STATE}
+
+    def restore(self, state: dict, step: int) -> None:
+        """Set the state of :meth:`snapshot` and the step counter."""
+        for k in STATE:
+            getattr(self.d, k).assign(np.asarray(state[k], np.float32))
+        self.step = int(step)
 
     def chunk(self, inp: ChunkInputs, vcap) -> dict:
         """Advance every world one chunk; returns the stats of
