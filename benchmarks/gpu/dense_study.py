@@ -541,8 +541,7 @@ def warm_up(args, log) -> None:
         from particula_mj.sim.mjx.protocol import new_stepper, plan_protocol_batch, run_protocol
         from particula_mj.sim.mjx.units import merge_plans
 
-        kind = args.kinds[0] if args.kinds else "monodisperse"
-        plans = [plan_protocol_batch([paper_spec(kind, a, 30, preset=args.preset)], args.impl) for a in (0.0, 0.2)]
+        plans = [plan_protocol_batch([paper_spec("monodisperse", a, 30, preset=args.preset)], args.impl) for a in (0.0, 0.2)]
         plan = merge_plans(plans)
         stepper = new_stepper(plan, args.impl)
         run_protocol(stepper, plan, max_time=2.5 * stepper.chunk_steps * plan.opts.timestep)
