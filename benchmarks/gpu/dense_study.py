@@ -441,30 +441,28 @@ def check_table(result: dict) -> str:
 # --- throughput ----------------------------------------------------------------------------
 
 def throughput(out: Path, args, pool, log) -> None:
-    pending = Pending(out / "throughput_rows.csv")
-    args._pending.append(pending)
-    spec = paper_spec("monodisperse", 0.3, args.grains, preset=args.preset)
+    """Steady step rates of the 2500-grain monodisperse study batch at batch sizes B (U =
+    min(8, B) amplitudes merged, B / U realizations each), each for ``--partial-time`` s
+    simulated (the pour and its start: the rate, not packs). Realizations per hour follow as
+    3600 x world-steps/s / (steps a realization needs, from the study)."""
     for b in args.throughput:
-        if args.deadline - time.time() < 60:
+        if args.deadline - time.time() < 90:
             log(f"  skip throughput B={b}: out of time")
             continue
-        partial = b > args.full_batch_max
-        rows, packs, info, _ = run_batch(spec, b, args.impl, args.partial_time if partial else args.max_time, log, pool)
-        info["partial"] = partial  # stopped after --partial-time s simulated: its step rate only
-        # a partial batch has no finished realization: its steady step rate only
-        info["realizations_per_h"] = math.nan if partial else b * 3600 / info["run_wo_compile_s"]
-        info["realizations_per_h_with_compile"] = b * 3600 / (info["run_s"] + info["plan_s"])
+        units = min(len(AMPLITUDES), b)
+        specs = [paper_spec("monodisperse", a, args.grains, preset=args.preset) for a in sorted(AMPLITUDES)[:units]]
+        try:
+            _, _, info, _, _ = run_units(specs, b // units, args.impl, args.partial_time, log, pool,
+                                         merge=args.impl == "warp", deadline=args.deadline - 30,
+                                         before_run=args.wait_warm_up)
+        except Exception as e:  # noqa: BLE001 - e.g. out of GPU memory at this B
+            log(f"  throughput B={b}: {type(e).__name__}: {e}")
+            info = {"B": b, "error": f"{type(e).__name__}: {e}"}
+        info["partial_time"] = args.partial_time
         with open(out / "throughput.jsonl", "a") as f:
-            f.write(json.dumps(info) + "\n")
-        summarize_too = args.summarize_throughput and b <= 64
-        log(f"  B={b}: {info['world_steps_per_s']:.0f} world-steps/s, {info['realizations_per_h']:.0f} realizations/h ({info['realizations_per_h_with_compile']:.0f} "
-            f"with planning and compile)")
-        if summarize_too:  # its packs' porosity too (a check that the large batch is sound)
-            for r in rows:
-                r.update(kind="monodisperse", amplitude=0.3)
-            pending.add(rows, submit_summaries(pool, packs, out / "packs"))
-        else:
-            append_rows(out / "throughput_rows.csv", [dict(r, kind="monodisperse", amplitude=0.3) for r in rows])
+            f.write(json.dumps(info, default=float) + "\n")
+        log(f"  throughput B={b}: {info.get('world_steps_per_s', math.nan):.0f} world-steps/s "
+            f"(plan {info.get('plan_s', math.nan):.0f} s, first chunk {info.get('first_chunk_s', math.nan):.1f} s)")
 
 
 def _cpu_progress(spec, seconds: float, path: str) -> None:
@@ -574,9 +572,7 @@ def main(argv=None) -> None:
     ap.add_argument("--max-time", type=float, default=15.0, help="simulated seconds before a batch stops")
     ap.add_argument("--impl", default=None)
     ap.add_argument("--workers", type=int, default=15, help="summary / CPU-pack processes")
-    ap.add_argument("--full-batch-max", type=int, default=64, help="larger throughput batches run --partial-time only")
-    ap.add_argument("--partial-time", type=float, default=1.0, help="simulated s of a partial throughput batch")
-    ap.add_argument("--summarize-throughput", action="store_true", help="porosity of throughput packs (B <= 64)")
+    ap.add_argument("--partial-time", type=float, default=1.0, help="simulated s of a throughput batch")
     ap.add_argument("--no-warm-up", action="store_true", help="no kernel warm-up thread beside the first planning")
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args(argv)
@@ -599,7 +595,7 @@ def main(argv=None) -> None:
     log(f"dense_study {' '.join(sys.argv[1:])}: impl={args.impl}, {os.cpu_count()} CPUs")
     import multiprocessing as mp
 
-    if args.study and args.impl == "warp" and not args.no_warm_up:
+    if (args.study or args.throughput) and args.impl == "warp" and not args.no_warm_up:
         th = threading.Thread(target=warm_up, args=(args, log), daemon=True)
         th.start()
         args.wait_warm_up = th.join

@@ -10,7 +10,7 @@ mkdir -p /tmp/study
 nvidia-smi --query-gpu=name,memory.used,memory.total --format=csv,noheader || true
 python3 benchmarks/gpu/dense_study.py --study --out /tmp/study --budget-s "$budget" "$@"
 rc=$?
-for f in study.csv study.txt study_batches.jsonl log.txt cpu_rate.json; do
+for f in study.csv study.txt study_batches.jsonl log.txt cpu_rate.json throughput.jsonl; do
   [ -f /tmp/study/$f ] && cp /tmp/study/$f "$OUT"/
 done
 ls -la /tmp/study /tmp/study/qpos | tail -20
