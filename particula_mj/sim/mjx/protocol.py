@@ -140,8 +140,8 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             device call's wall-clock limit); unfinished worlds are reported as such and the
             result carries a ``checkpoint``.
         resume: a result's ``checkpoint`` (of the same plan, re-planned from the same specs):
-            go on from there (the device state, every world's phase and clock, the shakers'
-            random streams; the solver's warm start is lost).
+            go on from there (the device state with the solver's warm start, every world's
+            phase and clock, the shakers' random streams).
 
     Returns:
         The result; worlds that did not finish are reported, not raised.
