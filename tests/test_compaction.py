@@ -190,18 +190,23 @@ def _height_mode(height):
     return p, press
 
 
-@pytest.mark.xfail(strict=True, reason="known failure after the session's merges (issue 16's sleep-off pours and "
-                   "issue 14's replay): the lid meets no grain at 4.60 cm (press contacts 0), so the scenario's lid "
-                   "height must be re-chosen against the new pile; the assertions are kept as they are")
 def test_lid_height_mode_stops_at_the_height():
-    """A height the pack can be pushed to: 120 spheres in a 5.5 cm box reach 4.86 cm once
-    shaken, and the lid is asked for 4.60 cm. It must press on grains (contacts that
-    penetrate, during the press; the pack's final lid force, after the re-opened model's
-    replay, may relax to 0) with at most the capped force, and stop at the height."""
-    p, press = _height_mode(0.046)
+    """A height the pack can be pushed to: 120 spheres in a 5.5 cm box reach 4.79 cm once
+    shaken (seed 0, pours with sleeping off) and the capped force pushes them to ~4.24 cm
+    (the test below), so the lid is asked for 4.40 cm. It must press on grains (contacts
+    that penetrate, at the end of the press; the pack's final lid force, after the re-opened
+    model's replay, may relax to 0) with at most the capped force, and stop at the height.
+
+    Once the lid stops at its height the pile under it goes on settling (under the capped
+    force it creeps ~1 mm/s; at 4.60 cm the lid's force fell from 1.4 N to 0 within ~0.3 s
+    of the lid stopping), so the height is one the lid
+    reaches late in the press, while it still holds the pile: at 4.60 cm it got there after
+    0.34 s and the pile had left it by the end (0 contacts); at 4.40 cm after 0.83 s, 6
+    contacts at the end (seeds 1 and 2: 4 each)."""
+    p, press = _height_mode(0.044)
     assert press["contacts"] > 0 and press["max_penetration"] > 0  # the lid pressed on the pile
     assert press["height_reached"]
-    assert p.lid.height == pytest.approx(0.046, abs=0.0002)
+    assert p.lid.height == pytest.approx(0.044, abs=0.0002)
     assert p.lid.force <= 500.0 * p.lid.area * 1.01
     assert math.isnan(p.lid.target_force)
     assert press["max_penetration"] < 0.03 * p.scale.min()
@@ -209,7 +214,7 @@ def test_lid_height_mode_stops_at_the_height():
 
 
 def test_lid_height_mode_holds_where_the_force_cap_is_reached():
-    """A height the pack cannot be pushed to (3 cm, the pile is ~4.4 cm once pressed): the lid
+    """A height the pack cannot be pushed to (3 cm, the pile is ~4.24 cm once pressed): the lid
     stops higher, holding the capped force pressure x area."""
     p, press = _height_mode(0.03)
     assert not press["height_reached"]
