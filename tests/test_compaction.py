@@ -199,10 +199,10 @@ def test_lid_height_mode_stops_at_the_height():
 
     Once the lid stops at its height the pile under it goes on settling (under the capped
     force it creeps ~1 mm/s; at 4.60 cm the lid's force fell from 1.4 N to 0 within ~0.3 s
-    of the lid stopping), so the height is one the lid
-    reaches late in the press, while it still holds the pile: at 4.60 cm it got there after
-    0.34 s and the pile had left it by the end (0 contacts); at 4.40 cm after 0.83 s, 6
-    contacts at the end (seeds 1 and 2: 4 each)."""
+    of the lid stopping), so the height is one the lid reaches late in the press, while it
+    still holds the pile: at 4.60 cm it got there after 0.34 s and the pile had left it by
+    the end (0 contacts); at 4.40 cm after 0.83 s, 6 contacts at the end (seeds 1 and 2: 4
+    each)."""
     p, press = _height_mode(0.044)
     assert press["contacts"] > 0 and press["max_penetration"] > 0  # the lid pressed on the pile
     assert press["height_reached"]

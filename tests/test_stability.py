@@ -127,9 +127,12 @@ def test_strong_shaking():
     assert shake["max_penetration"] < 0.05 * p.scale.min()
 
 
-@pytest.mark.xfail(strict=False, reason="known failure after the session's merges: grain 24 is unbalanced by 13.75 "
-                   "of its weight where friction carries at most 13.53 (force-balance check of issue 18, kept as it "
-                   "is); not strict: the margin is 1.6 %")
+@pytest.mark.xfail(strict=False, reason="known failure since the pours run with sleeping off (issue 16; with "
+                   "sleeping on in the pour it passes, excess -0.008): this realization is still compacting under "
+                   "the 1e5 Pa lid when the press ends (lid at 0.3 mm/s), the re-open replay finds grains moving 0.5 d "
+                   "and the lid sinking 1.1 mm in 2 s (reopen.at_rest False), and in that state grain 24 is "
+                   "unbalanced by 13.75 of its weight where friction carries 13.53 (tolerance 0.2, kept); "
+                   "docs/validation.md")
 def test_lid_at_high_pressure():
     """Protocol 'compacted' with a lid pressing at 1e5 Pa (about 400 grain layers' weight).
     The timestep shrinks with the load (presets.load_factor); without that, grains overlapped
