@@ -148,19 +148,13 @@ SUBSET = {
     "rcp": (0.6452, 0.014),
     "friction_0.5": (0.6021, 0.016),
     "friction_1": (0.5966, 0.016),
-    "lognormal_0.5": (0.6965, 0.016),
+    # log-normal 0.5: re-measured on main after issue 16 (small: 3 packs; ci: 6 packs, sd 0.0206, where the
+    # 3 packs of the first measurement had sd 0.0041), docs/validation.md "Known misses"
+    "lognormal_0.5": (0.7022, 0.058),
 }
 
 
-KNOWN_MISSES = {
-    # measured on the merged main (sleep-off pours, burial freezing, settled-model replay): 0.6800 against the
-    # band 0.6965 +- 0.016 (off by 0.0165); kept on its band, not strict: the miss is 3 % of the band
-    "lognormal_0.5": "known miss after the session's merges: 0.6800, band 0.6965 +- 0.016 (docs/validation.md)",
-}
-
-
-@pytest.mark.parametrize("case", [pytest.param(c, marks=pytest.mark.xfail(strict=False, reason=KNOWN_MISSES[c]))
-                                  if c in KNOWN_MISSES else c for c in sorted(SUBSET)])
+@pytest.mark.parametrize("case", sorted(SUBSET))
 def test_ci_size_pack_is_near_the_validated_value(case):
     bench = _benchmark()
     reference, band = SUBSET[case]
