@@ -220,8 +220,9 @@ def applies(variant: str, scene: str) -> bool:
 
 # -- one run -----------------------------------------------------------------------------------
 
-def measure(spec: S.PackSpec, wall_band: float) -> dict:
-    """Build ``spec`` and return its wall time and outputs (or the failure)."""
+def measure(spec: S.PackSpec, wall_band: float, extra=None) -> dict:
+    """Build ``spec`` and return its wall time and outputs (or the failure), with
+    ``extra(pack)`` (a dict) merged in when given."""
     from particula_mj.analysis.contacts import coordination
     from particula_mj.analysis.porosity import container_region, interior_region, mesh_porosity, top_surface
     from particula_mj.sim.protocol import build_pack
@@ -253,6 +254,7 @@ def measure(spec: S.PackSpec, wall_band: float) -> dict:
         "max_speed": float(last["max_speed"]), "settle_speed": prov["solver"]["settle_speed"],
         "unsupported": int(prov["unsupported_grains"]), "warnings": prov["mujoco_warnings"],
         "solver": {k: v for k, v in prov["solver"].items()},
+        **(extra(pack) if extra is not None else {}),
     }
 
 

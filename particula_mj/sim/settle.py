@@ -1,7 +1,9 @@
 """THE settle loop: step in ticks until every live grain is at rest (pour, shake and press use it).
 
 A tick is :data:`TICK_SECONDS` of simulated time (whole timesteps, :func:`tick_steps`). The
-rest test: every live (released, not cemented) grain slower than ``solver.settle_speed`` at
+rest test: the live (released, not cemented) grains' rest speed (:mod:`.rest`: the fastest
+grain's speed, or, if lower, the fastest grain's mean speed over the tick, which recognises a
+jammed frictionless pack jittering in place) below ``solver.settle_speed`` at
 :data:`SETTLE_CHECKS` tick ends in a row, and at least ``min_time`` s simulated. A phase may
 add its own condition (the lid: still) and hooks before and after each tick (shaking, the lid's
 force ramp, a penetration record). :class:`Progress` is the optional terminal bar: released
@@ -20,6 +22,7 @@ import mujoco
 from ..errors import LayerNotSettled
 from ..plan.presets import SolverOptions
 from .cpu import RELEASED, Simulation
+from .rest import mean_speed_of, rest_speed
 
 TICK_SECONDS = 0.01
 """Simulated time between release/settle checks, s."""
@@ -129,12 +132,15 @@ class Settled:
         at_rest: the rest test passed (False: ``max_time`` ran out).
         time: simulated seconds spent.
         max_speed: fastest live grain at the last tick, m/s.
+        mean_speed: fastest live grain's mean speed over the last tick (net displacement / tick),
+            m/s (inf: a grain was released during it).
         quenched_after: simulated s after which the grains' motion was damped (None: never).
     """
 
     at_rest: bool
     time: float
     max_speed: float
+    mean_speed: float = math.inf
     quenched_after: float | None = None
 
 
@@ -175,6 +181,7 @@ def _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, 
     t0 = sim.data.time
     calm = 0
     quenched = None
+    last = None                                  # (live ids, (k, 3) positions, time) at the last tick end
     while True:
         if quenched is None and sim.data.time - t0 >= quench_after:
             quenched = sim.data.time - t0
@@ -185,15 +192,19 @@ def _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, 
         if after_tick is not None:
             after_tick(sim)
         live = sim.live()
+        pos = sim.qpos(live)[:, :3]
         vmax = float(sim.speeds(live).max()) if len(live) else 0.0
-        calm = calm + 1 if vmax < sim.opts.settle_speed and (still is None or still()) else 0
+        vmean = math.inf if last is None else mean_speed_of(last[0], last[1], live, pos, sim.data.time - last[2])
+        last = (live, pos, sim.data.time)
+        speed = float(rest_speed(vmax, vmean))
+        calm = calm + 1 if speed < sim.opts.settle_speed and (still is None or still()) else 0
         elapsed = sim.data.time - t0
         if progress is not None:
-            progress.settling(label, vmax, sim.opts.settle_speed, sim.data.time)
+            progress.settling(label, speed, sim.opts.settle_speed, sim.data.time)
         if calm >= SETTLE_CHECKS and elapsed >= min_time:
-            return Settled(True, elapsed, vmax, quenched)
+            return Settled(True, elapsed, vmax, vmean, quenched)
         if elapsed > max_time:
-            return Settled(False, elapsed, vmax, quenched)
+            return Settled(False, elapsed, vmax, vmean, quenched)
 
 
 def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str,
@@ -202,8 +213,8 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
     come to rest is an error.
 
     Returns:
-        diagnostics: simulated time, final max speed, kinetic energy, and when the motion
-        was damped (``quenched_after``, s; None: never).
+        diagnostics: simulated time, final max speed and mean speed over the last tick (m/s),
+        kinetic energy, and when the motion was damped (``quenched_after``, s; None: never).
 
     Raises:
         LayerNotSettled: after ``max_time`` simulated seconds.
@@ -212,11 +223,12 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
     if not out.at_rest:
         damped = f", damped from {out.quenched_after:.2f} s" if out.quenched_after is not None else ""
         raise LayerNotSettled(
-            f"{label}: not at rest after {out.time:.2f} s simulated (fastest grain {out.max_speed:.3g} m/s, settle "
-            f"speed {sim.opts.settle_speed:.3g} m/s{damped}): raise solver.max_layer_time, or use preset 'accurate' / "
-            f"a smaller solver.timestep if grains keep jittering")
-    return {"time": out.time, "max_speed": out.max_speed, "kinetic_energy": sim.kinetic_energy(),
-            "quenched_after": out.quenched_after}
+            f"{label}: not at rest after {out.time:.2f} s simulated (fastest grain {out.max_speed:.3g} m/s, fastest "
+            f"mean speed over the last tick {out.mean_speed:.3g} m/s, settle speed {sim.opts.settle_speed:.3g} m/s"
+            f"{damped}): raise solver.max_layer_time, or use preset 'accurate' / a smaller solver.timestep if grains "
+            f"keep jittering")
+    return {"time": out.time, "max_speed": out.max_speed, "mean_speed": out.mean_speed,
+            "kinetic_energy": sim.kinetic_energy(), "quenched_after": out.quenched_after}
 
 
 __all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "Progress", "set_sleep", "tick_steps", "report", "Settled", "settle",

@@ -14,8 +14,9 @@ time. :func:`finish_protocol_packs` turns the final poses into packs as the CPU 
 
 **Rest.** A world is at rest after :data:`REST_CHUNKS` chunk ends at which its fastest grain,
 or else its fastest grain's mean speed over the chunk (net displacement / chunk time), is
-below :data:`FREEZE_SPEED_FACTOR` x the settle speed. The mean speed recognises a jammed
-frictionless pack whose grains jitter in place (solver noise, no net motion).
+below :data:`FREEZE_SPEED_FACTOR` x the settle speed: the rule of :mod:`..rest`, which
+backend 'cpu' applies at each settle tick. The mean speed recognises a jammed frictionless
+pack whose grains jitter in place (solver noise, no net motion).
 
 **Realizations share grains.** Every world of a batch has the grains (shapes and sizes) of
 the batch's first spec (one model); worlds differ by staging, release order, shaking targets
@@ -35,6 +36,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from ..rest import mean_speed, rest_speed
 from .backend import WarpBudget, check_mjx_compatible
 from .staging import WALL_CLEARANCE, GrainLayout, batch_key, grain_layout, stage_column
 from .stepper import NOT_YET, ChunkInputs, Controls, ProtocolStepper
@@ -255,11 +257,10 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
         now = stepper.step
         qpos = stats["qpos"]
         pos = qpos[:, lay.qposadr[:, None] + np.arange(3)]                       # (B, n, 3)
-        # the fastest grain now, or its mean speed over the chunk if that is lower: a jammed
-        # frictionless pack jitters in place (solver noise) with no net motion
-        mean_speed = np.linalg.norm(pos - last_pos, axis=2).max(axis=1) / (stepper.chunk_steps * dt)
-        speed = np.minimum(np.asarray(stats["max_speed"], float), mean_speed)
-        speeds[:] = np.stack([stats["max_speed"], mean_speed], 1)
+        # the rest rule (..rest): the fastest grain now, or its mean speed over the chunk if lower
+        chunk_mean = mean_speed(last_pos, pos, stepper.chunk_steps * dt)
+        speed = rest_speed(stats["max_speed"], chunk_mean)
+        speeds[:] = np.stack([stats["max_speed"], chunk_mean], 1)
         last_pos = pos
         for w in range(B):
             p = phase[w]
