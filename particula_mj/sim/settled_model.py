@@ -18,8 +18,8 @@ pose). :func:`settled_model_xml` folds that back into a copy of the spec:
 
 :meth:`particula_mj.pack.Pack.to_mujoco` compiles it and resets to that keyframe.
 
-**A state that stays at rest when re-opened.** A run ends when every grain is slower than the
-settle speed, and most grains are then asleep (MuJoCo island sleeping). A sleeping grain can
+**A state that stays at rest when re-opened.** A run ends when the grains are at rest by the
+rest rule (:mod:`.rest`), and most grains are then asleep (MuJoCo island sleeping). A sleeping grain can
 be out of balance: it fell asleep while creeping below the sleep tolerance. A re-opened
 model starts with every grain awake and zero velocity, and such a grain moves on (measured:
 1.3 % of its diameter in 25 ms, on an 80-grain Perlin pour). :func:`settle_for_reopening`
