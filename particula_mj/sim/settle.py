@@ -67,7 +67,8 @@ class Progress:
             self.bar.refresh()
 
     def settling(self, phase: str, max_speed: float, settle_speed: float, sim_time: float) -> None:
-        """The fastest live grain against the settle speed, m/s."""
+        """The rest speed (:mod:`.rest`: the fastest live grain, or its mean speed over the tick
+        if lower) against the settle speed, m/s."""
         if self.bar is None:
             return
         self.bar.set_description(f"{phase}: settling", refresh=False)
