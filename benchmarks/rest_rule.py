@@ -5,7 +5,8 @@ came to rest (or the failure's line), interior porosity, deepest contact / d_min
 rest phase's fastest grain and fastest mean speed against the settle speed (a fastest grain
 above the settle speed at the end means the mean speed decided the rest). Cases:
 
-  frictional  the default spec (friction 0.5) at ``--n`` grains, ``--protocol``;
+  frictional  the default spec (friction 0.5, spheres) at ``--n`` grains, ``--protocol``; with
+              ``--shape perlin`` its grains are Perlin grains of ``--amplitude`` (32 shapes);
   paper       the paper's frictionless Perlin pack (``gpu/dense_study.py`` ``paper_spec``:
               monodisperse, ``--amplitude``, dense, ``--preset``).
 
@@ -31,7 +32,8 @@ from accuracy_cost import measure  # noqa: E402
 from particula_mj import spec as S  # noqa: E402
 
 
-def case_spec(case: str, n: int, seed: int, protocol: str, amplitude: float, preset: str) -> tuple[S.PackSpec, float]:
+def case_spec(case: str, n: int, seed: int, protocol: str, amplitude: float, preset: str,
+              shape: str = "sphere") -> tuple[S.PackSpec, float]:
     """The spec and its interior band (mean diameters)."""
     if case == "paper":
         sys.path.insert(0, str(Path(__file__).resolve().parent / "gpu"))
@@ -39,7 +41,11 @@ def case_spec(case: str, n: int, seed: int, protocol: str, amplitude: float, pre
 
         spec = paper_spec("monodisperse", amplitude, n, preset=preset)
         return S.replace(spec, seed=seed, solver=S.replace(spec.solver, threads=1)), WALL_BAND
-    return S.PackSpec(grain_count=n, seed=seed, protocol=protocol,
+    layers = S.PackSpec().layers
+    if shape == "perlin":
+        grain = S.GrainShape(kind="perlin", amplitude=amplitude, unique_shapes=32)
+        layers = (S.replace(layers[0], groups=(S.replace(layers[0].groups[0], shape=grain),)),)
+    return S.PackSpec(grain_count=n, seed=seed, protocol=protocol, layers=layers,
                       solver=S.SolverSettings(preset=preset, threads=1)), 1.5
 
 
@@ -62,6 +68,7 @@ def main() -> None:
     ap.add_argument("--n", type=int, default=300)
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     ap.add_argument("--protocol", default="loose", choices=("loose", "dense"))
+    ap.add_argument("--shape", default="sphere", choices=("sphere", "perlin"), help="frictional case's grains")
     ap.add_argument("--amplitude", type=float, default=0.3)
     ap.add_argument("--preset", default="balanced")
     ap.add_argument("--label", default="after")
@@ -69,12 +76,14 @@ def main() -> None:
     args = ap.parse_args()
     path = Path(args.json)
     rows = [json.loads(x) for x in path.read_text().splitlines()] if path.is_file() else []
-    key = (args.case, args.n, args.protocol, args.amplitude, args.preset, args.label)
+    protocol = "dense" if args.case == "paper" else args.protocol     # the paper's packs are shaken
+    shape = "perlin" if args.case == "paper" else args.shape
+    key = (args.case, args.n, protocol, shape, args.amplitude if shape == "perlin" else 0.0, args.preset, args.label)
     done = {tuple(r["key"]) + (r["seed"],) for r in rows}
     for seed in args.seeds:
         if key + (seed,) in done:
             continue
-        spec, band = case_spec(args.case, args.n, seed, args.protocol, args.amplitude, args.preset)
+        spec, band = case_spec(args.case, args.n, seed, protocol, args.amplitude, args.preset, shape)
         row = measure(spec, band, last_rest)
         row.pop("solver", None)
         row.update(key=list(key), seed=seed, load=os.getloadavg()[0])
