@@ -83,10 +83,7 @@ def test_size_ratio_10_in_one_pack():
     assert p.provenance["solver"]["timestep"] < 1e-3  # from d_min = 2 mm, not from the 2 cm grains
 
 
-@pytest.mark.parametrize("aspect", [0.2, pytest.param(5.0, marks=pytest.mark.xfail(
-    strict=True, reason="known failure, kept on its tolerance: since the settled-model replay (issue 14) one "
-    "needle's contact forces leave 0.56 of its weight unbalanced (tolerance 0.2); docs/validation.md"))],
-    ids=["disks", "needles"])
+@pytest.mark.parametrize("aspect", [0.2, 5.0], ids=["disks", "needles"])
 def test_disks_and_needles(aspect):
     """Ellipsoids of aspect 0.2 (disks, 1.7 d across) and 5 (needles, 2.9 d long). Needles
     get a fixed 8 cm box: auto-sizing at this count would make it narrower than two needle
