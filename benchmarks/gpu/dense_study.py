@@ -40,7 +40,6 @@ import math
 import os
 import pickle
 import sys
-import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -152,18 +151,19 @@ def run_batch(spec: S.PackSpec, nworld: int, impl: str, max_time: float, log=pri
 
 
 def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, pool=None, merge: bool = True,
-              deadline: float | None = None, resume: dict | None = None, before_run=None):
+              deadline: float | None = None, resume: dict | None = None):
     """Plan the realizations of each spec (a *unit*: one shape/size setting), run them all as
     one batch and finish their packs. ``merge``: one MuJoCo Warp batch holding every unit's
     meshes (sim/mjx/units.py, stepped by MuJoCo Warp directly); else (one spec) through MJX.
     ``deadline`` (time.time()): stop there and return the batch's checkpoint instead of packs;
-    ``resume``: such a checkpoint. ``before_run``: called after planning, before stepping.
+    ``resume``: such a checkpoint.
 
     Returns:
         (rows per unit, packs per unit (None: failed), batch info, final qpos (B, nq),
         checkpoint or None).
     """
     from particula_mj.sim.batch import realization_specs
+    from particula_mj.sim.mjx.protocol import PHASE_NAMES as PHASES
     from particula_mj.sim.mjx.protocol import finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol
     from particula_mj.sim.mjx.units import merge_plans
 
@@ -173,8 +173,6 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     plans = [plan_protocol_batch(realization_specs(s, nworld), impl, map=mapper) for s in specs]
     plan = merge_plans(plans) if merge else plans[0]
     stepper = new_stepper(plan, impl)
-    if before_run is not None:
-        before_run()
     chunk_wall = []
     last = [time.perf_counter()]
 
@@ -194,7 +192,12 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
         return None, None, {"sim_time": res.sim_time, "run_s": res.wall["run"], "plan_s": t1 - t0 - res.wall["run"],
                             "steps": res.steps, "chunks": len(chunk_wall), "first_chunk_s": res.wall["first_chunk"],
                             "steady_chunk_s": float(np.median(chunk_wall[1:])) if len(chunk_wall) > 1 else math.nan,
-                            "B": plan.nworld}, res.qpos, res.checkpoint
+                            "B": plan.nworld, "chunk_steps": stepper.chunk_steps, "stepper": type(stepper).__name__,
+                            "peak_nacon": res.diagnostics["peak_nacon"], "naconmax": stepper.budget.naconmax,
+                            "peak_nefc": res.diagnostics["peak_nefc"], "njmax": stepper.budget.njmax,
+                            "phases": [PHASES[p] for p in res.phase],
+                            "world_steps_per_s": plan.nworld * stepper.chunk_steps / float(np.median(chunk_wall[1:]))
+                            if len(chunk_wall) > 1 else math.nan}, res.qpos, res.checkpoint
     packs = [finish_protocol_packs(p, r, {"mjx": {"impl": impl, "steps": res.steps, "merged_units": len(specs)}},
                                    strict=False) for p, r in parts]
     t_finish = time.perf_counter() - t1
@@ -316,7 +319,7 @@ def study(out: Path, args, pool, log, pending: Pending) -> None:
             try:
                 unit_rows, packs, info, qpos, checkpoint = run_units(
                     specs, args.realizations, args.impl, args.max_time, log, pool, merge=args.impl == "warp",
-                    deadline=args.deadline - args.finish_reserve_s, resume=resume, before_run=args.wait_warm_up)
+                    deadline=args.deadline - args.finish_reserve_s, resume=resume)
             except Exception as e:  # noqa: BLE001 - one batch's failure is reported, the sweep goes on
                 log(f"  {kind} {amps}: {type(e).__name__}: {e}")
                 with open(out / "study_batches.jsonl", "a") as f:
@@ -453,8 +456,7 @@ def throughput(out: Path, args, pool, log) -> None:
         specs = [paper_spec("monodisperse", a, args.grains, preset=args.preset) for a in sorted(AMPLITUDES)[:units]]
         try:
             _, _, info, _, _ = run_units(specs, b // units, args.impl, args.partial_time, log, pool,
-                                         merge=args.impl == "warp", deadline=args.deadline - 30,
-                                         before_run=args.wait_warm_up)
+                                         merge=args.impl == "warp", deadline=args.deadline - 30)
         except Exception as e:  # noqa: BLE001 - e.g. out of GPU memory at this B
             log(f"  throughput B={b}: {type(e).__name__}: {e}")
             info = {"B": b, "error": f"{type(e).__name__}: {e}"}
@@ -530,24 +532,6 @@ def finish_cpu_rate(out: Path, args, procs: list, log) -> None:
         f"phases {[r['phase'] for r in rates]}")
 
 
-def warm_up(args, log) -> None:
-    """Build MuJoCo Warp's kernels on a tiny merged batch (30 grains, two units, one world
-    each, two chunks) while the study plans its first batch: on a fresh machine the builds
-    take minutes; they are cached on disk for the rest of the machine's life."""
-    t = time.perf_counter()
-    try:
-        from particula_mj.sim.mjx.protocol import new_stepper, plan_protocol_batch, run_protocol
-        from particula_mj.sim.mjx.units import merge_plans
-
-        plans = [plan_protocol_batch([paper_spec("monodisperse", a, 30, preset=args.preset)], args.impl) for a in (0.0, 0.2)]
-        plan = merge_plans(plans)
-        stepper = new_stepper(plan, args.impl)
-        run_protocol(stepper, plan, max_time=2.5 * stepper.chunk_steps * plan.opts.timestep)
-        log(f"warm-up: kernels built in {time.perf_counter() - t:.1f} s")
-    except Exception as e:  # noqa: BLE001 - the study builds them itself then
-        log(f"warm-up failed after {time.perf_counter() - t:.1f} s: {type(e).__name__}: {e}")
-
-
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="dense_study_out")
@@ -573,7 +557,6 @@ def main(argv=None) -> None:
     ap.add_argument("--impl", default=None)
     ap.add_argument("--workers", type=int, default=15, help="summary / CPU-pack processes")
     ap.add_argument("--partial-time", type=float, default=1.0, help="simulated s of a throughput batch")
-    ap.add_argument("--no-warm-up", action="store_true", help="no kernel warm-up thread beside the first planning")
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args(argv)
     args.impl = args.impl or default_impl()
@@ -582,7 +565,6 @@ def main(argv=None) -> None:
         args.amplitudes, args.workers = args.amplitudes[:2], 2
     args.deadline = time.time() + args.budget_s
     args._pending = []
-    args.wait_warm_up = None
     out = Path(args.out)
     (out / "qpos").mkdir(parents=True, exist_ok=True)
     logf = open(out / "log.txt", "a")
@@ -595,10 +577,6 @@ def main(argv=None) -> None:
     log(f"dense_study {' '.join(sys.argv[1:])}: impl={args.impl}, {os.cpu_count()} CPUs")
     import multiprocessing as mp
 
-    if (args.study or args.throughput) and args.impl == "warp" and not args.no_warm_up:
-        th = threading.Thread(target=warm_up, args=(args, log), daemon=True)
-        th.start()
-        args.wait_warm_up = th.join
     cpu_procs = start_cpu_rate(out, args) if args.cpu_rate > 0 else []
     pool = ProcessPoolExecutor(args.workers, mp_context=mp.get_context("spawn"))
     try:
