@@ -393,6 +393,77 @@ SOLVER_PRESET = "balanced"      # "accurate" if frictionless realizations fail t
 WALL_BAND = 4.0                 # interior region: this many mean diameters from walls, floor and top
 BACKEND, WORKERS = "cpu", None  # process pool on this machine; "dask" for a cluster"""),
     ("code", SETUP),
+    ("md", """\
+## At the paper's size, on one GPU
+
+The study at full size: 2500 frictionless Perlin grains, dense (poured, then shaken
+translationally and rotationally until the interior stops densifying), monodisperse and
+log-normal, amplitudes 0-1, 8 realizations each, run by `benchmarks/gpu/dense_study.py --study`
+on one GPU (backend 'mjx' semantics: MuJoCo Warp, all amplitudes of a size distribution in one
+batch; docs/mjx.md). Its results are committed as `benchmarks/gpu/results/study.csv` (one row
+a realization: interior porosity with a 2-diameter band, bulk porosity, coordination,
+deepest contact, simulated time, status); this section only reads and plots them, once they
+are there (benchmarks/RESULTS.md, "The headline study on one GPU", says how they are made and
+what has been run). The sections below run the sweep itself on this machine's CPU."""),
+    ("code", """\
+import csv
+
+from scipy import stats
+
+# the repository: above this folder, or where an editable install of the package lives
+found = [p / "benchmarks" / "gpu" / "results" / "study.csv"
+         for p in (Path.cwd(), *Path.cwd().parents, Path(pmj.__file__).resolve().parents[1])]
+found = [f for f in found if f.is_file()]
+PAPER_GPU = {"monodisperse": (0.36, 0.28), "lognormal": (0.32, 0.24)}  # amplitude 0 and 1.0 (docs/references.md)
+
+
+def ci95(x):
+    x = np.asarray(x, float)
+    half = stats.t.ppf(0.975, len(x) - 1) * x.std(ddof=1) / np.sqrt(len(x)) if len(x) > 1 else np.nan
+    return x.mean(), half
+
+
+def plot_study(rows):
+    fig, ax = plt.subplots(figsize=(6.4, 5.0))
+    print(f"{'size':13s} {'amplitude':>9s} {'ok/run':>7s}  interior porosity (95% CI)  bulk porosity     coordination")
+    for kind, color in (("monodisperse", "tab:blue"), ("lognormal", "tab:orange")):
+        amps, means, cis = [], [], []
+        for a in sorted({float(r["amplitude"]) for r in rows if r["kind"] == kind}):
+            sel = [r for r in rows if r["kind"] == kind and float(r["amplitude"]) == a]
+            ok = [r for r in sel if r["status"] == "ok" and r["porosity_interior"] not in ("", "nan")]
+            if not ok:
+                continue
+            m, c = ci95([float(r["porosity_interior"]) for r in ok])
+            b, bc = ci95([float(r["porosity_bulk"]) for r in ok])
+            z, zc = ci95([float(r["coordination"]) for r in ok])
+            print(f"{kind:13s} {a:9.2f} {len(ok):3d}/{len(sel):<3d}  {m:.4f} +- {c:.4f}           "
+                  f"{b:.4f} +- {bc:.4f}  {z:.2f} +- {zc:.2f}")
+            amps.append(a), means.append(m), cis.append(c)
+        if amps:
+            ax.errorbar(amps, means, yerr=np.nan_to_num(cis), marker="o", capsize=3, color=color,
+                        label=f"{kind}: this package (2500 grains, mean and 95% CI)")
+        ax.plot([0.0, 1.0], PAPER_GPU[kind], linestyle="none", marker="s", markersize=9, markerfacecolor="none",
+                color=color, label=f"{kind}: Al Ibrahim et al. 2019 (2500 grains, one pack)")
+    ax.set_xlabel("Perlin amplitude")
+    ax.set_ylabel("interior porosity")
+    ax.set_title("dense frictionless packs, 2500 grains (GPU study)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
+    fig.tight_layout()
+    fig.savefig(FIGURES / "porosity_vs_amplitude_gpu.png", dpi=120, bbox_inches="tight")
+    plt.show()
+
+
+if found:
+    plot_study(list(csv.DictReader(open(found[0]))))
+else:
+    print("benchmarks/gpu/results/study.csv is not there yet: the full-size GPU study has not been run "
+          "(benchmarks/RESULTS.md, 'The headline study on one GPU', says what remains)")"""),
+    ("md", """\
+## The sweep on this machine
+
+`sweep` over the amplitude with backend 'cpu' (or 'dask'), at the size the parameter cell
+sets (the CI size by default)."""),
     ("code", """\
 from particula_mj.sim.batch import sweep
 
