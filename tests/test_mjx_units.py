@@ -134,3 +134,22 @@ def test_a_batch_stopped_by_its_deadline_resumes_where_it_stood(plans):
     assert resumed.steps == ref.steps and resumed.checkpoint is None
     assert [w.get("failure") for w in resumed.worlds] == [w.get("failure") for w in ref.worlds]
     np.testing.assert_array_equal(resumed.qpos, ref.qpos)
+
+
+@needs_warp
+def test_the_direct_stepper_presses_the_lid_at_its_pressure():
+    """A whole compacted protocol (pour, shake, settle, press) of two merged units on the
+    direct MuJoCo Warp stepper: every world finishes, and each pack's lid force is within 2 %
+    of pressure x area (the issue's tolerance), as on MJX's stepper."""
+    from particula_mj.sim.mjx.protocol import DONE, finish_protocol_packs
+
+    plans = [plan_protocol_batch(realization_specs(
+        paper_spec("monodisperse", a, N, preset="fast", protocol="compacted", shape="sphere"), 1), "jax")
+        for a in (0.0, 0.0)]
+    merged = merge_plans(plans)
+    res = run_protocol(new_stepper(merged, "warp"), merged)
+    assert (res.phase == DONE).all(), [w.get("failure") for w in res.worlds]
+    for plan, r in merged.unit_results(res):
+        for pack in finish_protocol_packs(plan, r):
+            assert abs(pack.lid.force / pack.lid.target_force - 1.0) < 0.02
+            assert [e[0] for e in r.worlds[0]["events"]][-2:] == ["press", "done"]
