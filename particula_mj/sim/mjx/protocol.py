@@ -153,7 +153,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
     from ..settle import SETTLE_CHECKS
 
     spec = plan.specs[0]               # what every world shares: protocol, shaking, lid
-    opts, B = plan.opts, stepper.nworld
+    B = stepper.nworld
     dt = float(stepper.model.opt.timestep)
     ctl = stepper.controls
     lay = stepper.layout
@@ -167,7 +167,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
     uses_lid = spec.uses_lid
     force = np.array([spec.lid.pressure * u.layout.lid_area if uses_lid else 0.0 for u in units])
     kv_max = -float(stepper.model.actuator_biasprm[ctl.lid_act, 2]) if ctl.lid_act >= 0 else 0.0
-    S, L = stepper.segments, stepper.segment_steps
+    S = stepper.segments
     k = len(ctl.shake_act)
     perm = None
     if plan.shakers is not None and k:

@@ -12,15 +12,19 @@ worlds that leaves the GPU half idle. MuJoCo Warp reads many model fields per wo
    builds one host model whose mesh assets are every unit's meshes (unit 0's scene plus the
    other units' meshes under the prefix ``u<k>/``; MuJoCo compiles the same vertices the same
    way, so a mesh's frame is the one its own unit's model gives it).
-2. :meth:`MergedPlan.world_fields` puts each unit's model on the device the way MJX does and
-   compares the arrays: an array that differs between units (masses, inertias, geom frames
-   and bounds, the mesh each geom uses, the container servos' gains ...) becomes a per-world
-   array (B, ...) taken from the world's own unit; mesh storage comes from the merged model.
-   A differing array that MuJoCo Warp cannot read per world is refused by name.
+2. :meth:`MergedPlan.world_fields` compares, for every MuJoCo Warp model field with a world
+   axis, the units' models: a field that differs between units (masses, inertias, geom
+   frames and bounds, the mesh each geom uses, the container servos' gains ...) becomes a
+   per-world array (B, ...) taken from the world's own unit; mesh storage comes from the
+   merged model. A differing field sized by bodies, geoms, joints, dofs or actuators that
+   MuJoCo Warp cannot read per world is refused by name.
+3. :class:`~.warp_stepper.WarpProtocolStepper` steps the batch with those arrays
+   (:func:`~.protocol.new_stepper` picks it for a merged plan).
 
 World ``w`` of a merged batch belongs to unit ``unit_of[w]``; the worlds of a unit are
 contiguous, its own realizations in its own order, so a world's pack is the one its unit's
-batch would give (up to float32 summation order). MJX's JAX implementation groups collisions
+batch would give (bit for bit on MuJoCo Warp's CPU kernels over a pour; tests/test_mjx_units.py).
+MJX's JAX implementation groups collisions
 by mesh when it traces, so merging is for ``impl='warp'`` only.
 
 Shapes: U units, B worlds, n grains.
@@ -33,7 +37,7 @@ from dataclasses import dataclass, replace
 import mujoco
 import numpy as np
 
-from .protocol import Bed, ProtocolPlan, ProtocolResult
+from .protocol import ProtocolPlan, ProtocolResult
 
 PREFIX = "u{}/"
 """Name prefix of unit k's meshes in the merged model (unit 0 keeps its names)."""
