@@ -185,22 +185,6 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     res = run_protocol(stepper, plan, max_time=max_time, on_chunk=on_chunk, deadline=deadline, resume=resume)
     t1 = time.perf_counter()
     t_plan = t1 - t0 - res.wall["run"]  # planning, staging, the merge and the device data's set-up
-    parts = plan.unit_results(res) if merge else [(plan, res)]
-    if res.checkpoint is not None:      # stopped by the deadline: nothing is finished yet
-        log(f"  {'+'.join(s.name for s in specs)}: stopped at {res.sim_time:.2f} s simulated by the deadline, "
-            f"{int(res.done.sum())}/{plan.nworld} done; checkpoint kept")
-        return None, None, {"sim_time": res.sim_time, "run_s": res.wall["run"], "plan_s": t1 - t0 - res.wall["run"],
-                            "steps": res.steps, "chunks": len(chunk_wall), "first_chunk_s": res.wall["first_chunk"],
-                            "steady_chunk_s": float(np.median(chunk_wall[1:])) if len(chunk_wall) > 1 else math.nan,
-                            "B": plan.nworld, "chunk_steps": stepper.chunk_steps, "stepper": type(stepper).__name__,
-                            "peak_nacon": res.diagnostics["peak_nacon"], "naconmax": stepper.budget.naconmax,
-                            "peak_nefc": res.diagnostics["peak_nefc"], "njmax": stepper.budget.njmax,
-                            "phases": [PHASES[p] for p in res.phase],
-                            "world_steps_per_s": plan.nworld * stepper.chunk_steps / float(np.median(chunk_wall[1:]))
-                            if len(chunk_wall) > 1 else math.nan}, res.qpos, res.checkpoint
-    packs = [finish_protocol_packs(p, r, {"mjx": {"impl": impl, "steps": res.steps, "merged_units": len(specs)}},
-                                   strict=False) for p, r in parts]
-    t_finish = time.perf_counter() - t1
     steady = float(np.median(chunk_wall[1:])) if len(chunk_wall) > 1 else math.nan
     # the first chunk's excess over a steady chunk: XLA compile (MJX), Warp's kernel loads and
     # the CUDA graph's capture
@@ -210,12 +194,20 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
             "stepper": type(stepper).__name__, "grains": plans[0].pop.n, "steps": res.steps,
             "sim_time": res.sim_time, "plan_s": t_plan, "run_s": res.wall["run"], "host_s": res.wall["host"],
             "first_chunk_s": chunk_wall[0] if chunk_wall else math.nan, "steady_chunk_s": steady,
-            "compile_s": compile_s, "run_wo_compile_s": res.wall["run"] - compile_s, "finish_s": t_finish,
+            "compile_s": compile_s, "run_wo_compile_s": res.wall["run"] - compile_s,
             "chunk_steps": stepper.chunk_steps, "timestep": plan.opts.timestep, "iterations": plan.opts.iterations,
             "peak_nacon": res.diagnostics["peak_nacon"], "naconmax": stepper.budget.naconmax if stepper.budget else None,
             "peak_nefc": res.diagnostics["peak_nefc"], "njmax": stepper.budget.njmax if stepper.budget else None,
             "done": int(res.done.sum()), "container": list(plans[0].pop.container.size),
             "world_steps_per_s": B * stepper.chunk_steps / steady if steady > 0 else math.nan}
+    if res.checkpoint is not None:      # stopped by the deadline: nothing is finished yet
+        log(f"  {info['name']}: stopped at {res.sim_time:.2f} s simulated by the deadline, {info['done']}/{B} done; "
+            "checkpoint kept")
+        return None, None, dict(info, phases=[PHASES[p] for p in res.phase]), res.qpos, res.checkpoint
+    parts = plan.unit_results(res) if merge else [(plan, res)]
+    packs = [finish_protocol_packs(p, r, {"mjx": {"impl": impl, "steps": res.steps, "merged_units": len(specs)}},
+                                   strict=False) for p, r in parts]
+    info["finish_s"] = time.perf_counter() - t1
     unit_rows = []
     for (p, r), spec in zip(parts, specs):
         shape = spec.layers[0].groups[0].shape

@@ -158,8 +158,8 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
     ctl = stepper.controls
     lay = stepper.layout
     units = [plan.unit(w) for w in range(B)]      # a world's own grains, container and options
-    v_freeze = np.array([FREEZE_SPEED_FACTOR * u.opts.settle_speed for u in units])
     settle_speed = np.array([u.opts.settle_speed for u in units])
+    v_freeze = FREEZE_SPEED_FACTOR * settle_speed
     max_layer_time = np.array([u.opts.max_layer_time for u in units])
     sh = spec.shaking
     d_mean = np.array([float(u.pop.diameter.mean()) for u in units])
@@ -243,7 +243,11 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             worlds[w]["failure"] = message
 
     peaks = {"peak_nacon": 0, "peak_nefc": 0, "chunks": 0}
-    last_pos = hold[:, lay.qposadr[:, None] + np.arange(3)]
+    last_pos = hold[:, lay.qposadr[:, None] + np.arange(3)].copy()
+    # the per-world arrays a checkpoint holds (updated in place while the batch runs)
+    state = {"hold": hold, "release": release, "frozen": frozen, "phase": phase, "task": task, "t_phase": t_phase,
+             "check_from": check_from, "calm": calm, "cur": cur, "lid_start": lid_start, "lid_force": lid_force,
+             "speeds": speeds, "last_pos": last_pos}
     if resume is None:
         for w in range(B):
             begin(w, 0, hold[w])
@@ -251,11 +255,8 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
     else:
         if resume["state"]["hold"].shape != hold.shape:
             raise ValueError(f"resume: a checkpoint of {resume['state']['hold'].shape[0]} worlds for a plan of {B}")
-        arrays = {"hold": hold, "release": release, "frozen": frozen, "phase": phase, "task": task,
-                  "t_phase": t_phase, "check_from": check_from, "calm": calm, "cur": cur,
-                  "lid_start": lid_start, "lid_force": lid_force, "speeds": speeds, "last_pos": last_pos}
         for name, value in resume["state"].items():
-            arrays[name][...] = value
+            state[name][...] = value
         worlds[:], history[:] = resume["worlds"], resume["history"]
         peaks.update(resume["peaks"])
         for sh_, st in zip(plan.shakers or [], resume["shaker_states"]):
@@ -282,7 +283,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
         peaks["peak_nacon"] = max(peaks["peak_nacon"], int(np.max(stats["peak_nacon"])))
         peaks["peak_nefc"] = max(peaks["peak_nefc"], int(np.max(stats["peak_nefc"])))
         th = time.perf_counter()
-        cur = targets[:, -1].copy()
+        cur[...] = targets[:, -1]
         now = stepper.step
         qpos = stats["qpos"]
         pos = qpos[:, lay.qposadr[:, None] + np.arange(3)]                       # (B, n, 3)
@@ -290,7 +291,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
         chunk_mean = mean_speed(last_pos, pos, stepper.chunk_steps * dt)
         speed = rest_speed(stats["max_speed"], chunk_mean)
         speeds[:] = np.stack([stats["max_speed"], chunk_mean], 1)
-        last_pos = pos
+        last_pos[...] = pos
         for w in range(B):
             p = phase[w]
             if p in (DONE, FAILED):
@@ -346,11 +347,8 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
         if deadline is not None and time.time() >= deadline:
             stopped_by = "the wall-clock deadline"
             checkpoint = copy.deepcopy({"step": now, "device": stepper.snapshot(), "worlds": worlds, "history": history,
-                          "peaks": dict(peaks), "shaker_states": [x.rng.bit_generator.state for x in plan.shakers or []],
-                          "state": {"hold": hold, "release": release, "frozen": frozen, "phase": phase, "task": task,
-                                    "t_phase": t_phase, "check_from": check_from, "calm": calm, "cur": cur,
-                                    "lid_start": lid_start, "lid_force": lid_force, "speeds": speeds,
-                                    "last_pos": last_pos}})
+                                        "peaks": peaks, "state": state,
+                                        "shaker_states": [x.rng.bit_generator.state for x in plan.shakers or []]})
             break
     wall["run"] = time.perf_counter() - t_run
     for w in range(B):

@@ -31,6 +31,8 @@ from .backend import MjxBatch, WarpBudget, track_warp_budgets
 
 NOT_YET = np.iinfo(np.int32).max // 2
 """A step index that is never reached (not released / not pressing)."""
+STATE = ("qpos", "qvel", "act", "qacc_warmstart")
+"""The Data arrays a checkpoint of either stepper holds."""
 
 
 @dataclass(frozen=True)
@@ -202,7 +204,7 @@ class ProtocolStepper(MjxBatch):
 
     def snapshot(self) -> dict[str, np.ndarray]:
         """The device state now, for a checkpoint: qpos, qvel, act and qacc_warmstart (B, ...)."""
-        return {k: np.asarray(getattr(self.data, k)) for k in ("qpos", "qvel", "act", "qacc_warmstart")}
+        return {k: np.asarray(getattr(self.data, k)) for k in STATE}
 
     def restore(self, state: dict, step: int) -> None:
         """Set the state of :meth:`snapshot` and the step counter."""

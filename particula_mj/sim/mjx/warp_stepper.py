@@ -27,10 +27,8 @@ import numpy as np
 from .backend import WarpBudget, check_chunk_stats, warp_budget, _OVERFLOW_ITERATIONS
 from .checks import check_mjx_compatible
 from .staging import grain_layout
-from .stepper import ChunkInputs, Controls
+from .stepper import STATE, ChunkInputs, Controls
 
-STATE = ("qpos", "qvel", "act", "qacc_warmstart")
-"""The Data arrays a checkpoint holds."""
 LID_OWNER, OTHER_OWNER = -2, -1
 """Owner codes of qpos/dof entries that belong to no grain: the lid's joint, anything else
 (the container's joints)."""
