@@ -33,6 +33,8 @@ def main(argv=None) -> None:
     ap.add_argument("--realizations", type=int, default=16)
     ap.add_argument("--preset", default="balanced")
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--quench-after", type=float, default=None,
+                    help="solver.quench_after, simulated s (default: the spec's, which the GPU side uses)")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
 
@@ -41,6 +43,8 @@ def main(argv=None) -> None:
 
     spec = paper_spec(args.kind, args.amplitude, args.grains, preset=args.preset)
     spec = S.replace(spec, solver=S.replace(spec.solver, threads=1))
+    if args.quench_after is not None:
+        spec = S.replace(spec, solver=S.replace(spec.solver, quench_after=args.quench_after))
     done = set()
     if args.out.is_file():
         done = {json.loads(line)["seed"] for line in args.out.read_text().splitlines() if line.strip()}
@@ -48,6 +52,7 @@ def main(argv=None) -> None:
     with ProcessPoolExecutor(args.jobs) as pool:
         for row in pool.map(cpu_pack, todo):
             row.update(kind=args.kind, amplitude=args.amplitude, grains=args.grains, preset=args.preset,
+                       quench_after=spec.solver.quench_after,
                        load=os.getloadavg()[0], time=time.strftime("%Y-%m-%d %H:%M"))
             with open(args.out, "a") as f:
                 f.write(json.dumps(row, default=float) + "\n")
