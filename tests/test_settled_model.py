@@ -12,8 +12,9 @@ import pytest
 
 from particula_mj import spec as S
 from particula_mj.pack import Pack
+from particula_mj.sim import protocol
 from particula_mj.sim.protocol import build_pack
-from particula_mj.sim.settled_model import KEYFRAME, REOPEN_TOLERANCE
+from particula_mj.sim.settled_model import KEYFRAME, REOPEN_ROUNDS, REOPEN_TIME, REOPEN_TOLERANCE
 
 D = 0.01
 
@@ -25,8 +26,24 @@ def _spec(kind, n, protocol="loose", **kw):
 
 
 @pytest.fixture(scope="module")
-def perlin_pack():
-    return build_pack(_spec("perlin", 80))
+def perlin_run():
+    """The 80-grain Perlin pack and the grains' poses (k, 7) when its re-open replay began."""
+    replay = protocol.settle_for_reopening
+    entry = {}
+
+    def recording(sim):
+        entry["qpos"] = sim.qpos(sim.live()).copy()
+        return replay(sim)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(protocol, "settle_for_reopening", recording)
+        pack = build_pack(_spec("perlin", 80))
+    return pack, entry["qpos"]
+
+
+@pytest.fixture(scope="module")
+def perlin_pack(perlin_run):
+    return perlin_run[0]
 
 
 @pytest.fixture(scope="module")
@@ -76,6 +93,17 @@ def test_perlin_pack_reopens_settled(perlin_pack, tmp_path):
     _check_reopens_at_rest(Pack.load(tmp_path / "p.h5"))
 
 
+def test_a_passing_replay_keeps_the_state_it_started_from(perlin_run):
+    """A pack at rest by the replay is the state the passing round started from, bit for bit
+    (a passing round is never cut short: it runs REOPEN_TIME or until every grain sleeps)."""
+    pack, entry = perlin_run
+    reopen = pack.provenance["reopen"]
+    assert reopen["at_rest"] and reopen["rounds"] == 1      # measured: passes in round 1
+    assert 0.0 < reopen["round_time"] <= REOPEN_TIME
+    np.testing.assert_array_equal(pack.position, entry[:, :3])
+    np.testing.assert_array_equal(pack.quaternion, entry[:, 3:])
+
+
 def test_sphere_pack_reopens_settled():
     _check_reopens_at_rest(build_pack(_spec("sphere", 150)))
 
@@ -98,6 +126,19 @@ def test_pressed_pack_keeps_its_lid_where_it_ended(lid_pack):
     moved = float((np.linalg.norm(_positions(d, adr) - p0, axis=1) / lid_pack.scale).max())
     assert reopen["at_rest"] == (reopen["max_displacement_d"] <= REOPEN_TOLERANCE)
     assert (moved < 0.01) or not reopen["at_rest"]
+
+
+def test_a_failed_replay_stops_once_its_verdict_is_known(lid_pack):
+    """The pressed pack creeps, so its replay fails. Its first round runs the full
+    REOPEN_TIME (its end is the last round's start); the last round stops at the first tick
+    after which a grain has moved more than REOPEN_TOLERANCE (measured: 20 ms) rather than
+    stepping the rest of the second, and reports how far and how long it ran."""
+    reopen = lid_pack.provenance["reopen"]
+    assert reopen["rounds"] == REOPEN_ROUNDS and not reopen["at_rest"]
+    assert reopen["max_displacement_d"] > REOPEN_TOLERANCE
+    assert 0.0 < reopen["round_time"] < 0.5 * REOPEN_TIME
+    timestep = lid_pack.provenance["solver"]["timestep"]
+    assert reopen["time"] - reopen["round_time"] == pytest.approx(REOPEN_TIME, abs=timestep)
 
 
 def test_a_pack_without_a_model_says_so():

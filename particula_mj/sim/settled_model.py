@@ -27,14 +27,30 @@ therefore replays what a re-opened model does: from the final poses, zero veloci
 every grain awake, it steps up to :data:`REOPEN_TIME` (stopping once every grain sleeps
 again) and measures how far each grain moved. Where no grain moved more than
 :data:`REOPEN_TOLERANCE` of its diameter, that starting state is the pack; otherwise the state
-reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds; the worst displacement
-of the last round is reported either way, as ``provenance['reopen']``).
+reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds). Earlier rounds run
+their full length, since their end is the next round's start. The last round has no next
+start, so it stops after the first tick (:func:`.settle.tick_steps`) at which some grain is
+more than :data:`REOPEN_TOLERANCE` from its start: the round has failed, and the rest of its
+second would only cost time (the grains of a frictionless dense pack never fall asleep again,
+so both rounds used to run their full second). ``provenance['reopen']`` reports the last
+round's worst displacement where it stopped and the simulated time it ran (``round_time``);
+their ratio is the creep rate over those first ticks from rest.
+
+Checking after every tick makes the last round stricter only in principle: it fails a pack in
+which some grain is ever more than the tolerance from its start, where the full second judged
+the end alone. A pack that passes is unchanged: its round runs the whole second (or until
+every grain sleeps) and the pack is the state that round started from.
 
 Measured (mujoco 4.0.1, preset 'balanced'): loose pours of 80 Perlin grains and 150 spheres
-pass in one or two rounds (worst grain 0.2-0.35 % of d). A pack pressed by a lid does not:
-120 spheres under 2000 Pa, awake, keep creeping ~9 % of d per second (the press ends when
-every grain is slower than the settle speed, ~6 mm/s for 1 cm grains), so its
-``reopen.at_rest`` is False and the re-opened model creeps the same way.
+pass in one round (worst grain 0.14 % and 0.28 % of d). A pack pressed by a lid does not: 120
+spheres under 2000 Pa, awake, keep creeping (the press ends when every grain is slower than
+the settle speed, ~6 mm/s for 1 cm grains); its last round stops after 20 ms at 0.71 % of d
+(the full second: 13 % of d), so its ``reopen.at_rest`` is False and the re-opened model creeps
+the same way. The full last round run alongside, from the same state, gave the same verdict
+for it, for a 50-sphere pack under 1e5 Pa (stops after 30 ms at 0.51 % of d; the full second:
+22 %) and for the 100-grain jammed frictionless pack of the rest-rule test (preset 'fast'),
+whose worst grain crossed the tolerance at 12 ms, was back at 0.36 % of d later and ended the
+second at 0.91 %.
 """
 
 from __future__ import annotations
@@ -68,19 +84,26 @@ def settle_for_reopening(sim: Simulation) -> dict:
     """Bring the pack to a state that stays at rest when re-opened (see the module docstring).
 
     Leaves ``sim.data`` at that state (velocities zero) and returns diagnostics: 'rounds',
-    'max_displacement_d' (the last round's worst grain displacement over its diameter),
-    'at_rest' (that displacement within :data:`REOPEN_TOLERANCE`), 'time' (simulated s).
+    'max_displacement_d' (the last round's worst grain displacement over its diameter, where
+    that round stopped), 'at_rest' (that displacement within :data:`REOPEN_TOLERANCE`),
+    'round_time' (simulated s the last round ran: :data:`REOPEN_TIME`, less where every grain
+    slept or, in the last round, the tolerance was exceeded), 'time' (simulated s in all).
     """
     m, d = sim.model, sim.data
     live = sim.live()
-    out = {"rounds": 0, "max_displacement_d": 0.0, "at_rest": True, "time": 0.0}
+    out = {"rounds": 0, "max_displacement_d": 0.0, "at_rest": True, "round_time": 0.0, "time": 0.0}
     if len(live) == 0:
         return out
     diameter = sim.pop.diameter[live]
     trees = m.body_treeid[sim.body[live]]
     nstep = tick_steps(sim.opts)
     t_start = d.time
+
+    def displacement(p0: np.ndarray) -> float:
+        return float((np.linalg.norm(sim.qpos(live)[:, :3] - p0, axis=1) / diameter).max())
+
     for k in range(REOPEN_ROUNDS):
+        last = k == REOPEN_ROUNDS - 1
         start = (d.qpos.copy(), d.act.copy(), d.ctrl.copy())
         d.qvel[:] = 0.0
         d.qacc_warmstart[:] = 0.0
@@ -91,8 +114,11 @@ def settle_for_reopening(sim: Simulation) -> dict:
             sim.step(min(nstep, max(1, int(round((REOPEN_TIME - (d.time - t0)) / m.opt.timestep)))))
             if not d.tree_awake[trees].any():
                 break
-        moved = float((np.linalg.norm(sim.qpos(live)[:, :3] - p0, axis=1) / diameter).max())
-        out.update(rounds=k + 1, max_displacement_d=moved, at_rest=moved <= REOPEN_TOLERANCE)
+            if last and displacement(p0) > REOPEN_TOLERANCE:
+                break                # the verdict is known: the rest of the second is not used
+        moved = displacement(p0)
+        out.update(rounds=k + 1, max_displacement_d=moved, at_rest=moved <= REOPEN_TOLERANCE,
+                   round_time=float(d.time - t0))
         if out["at_rest"]:
             d.qpos[:], d.act[:], d.ctrl[:] = start
             d.qvel[:] = 0.0
