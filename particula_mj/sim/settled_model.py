@@ -41,16 +41,24 @@ which some grain is ever more than the tolerance from its start, where the full 
 the end alone. A pack that passes is unchanged: its round runs the whole second (or until
 every grain sleeps) and the pack is the state that round started from.
 
-Measured (mujoco 4.0.1, preset 'balanced'): loose pours of 80 Perlin grains and 150 spheres
-pass in one round (worst grain 0.14 % and 0.28 % of d). A pack pressed by a lid does not: 120
-spheres under 2000 Pa, awake, keep creeping (the press ends when every grain is slower than
-the settle speed, ~6 mm/s for 1 cm grains); its last round stops after 20 ms at 0.71 % of d
-(the full second: 13 % of d), so its ``reopen.at_rest`` is False and the re-opened model creeps
-the same way. The full last round run alongside, from the same state, gave the same verdict
-for it, for a 50-sphere pack under 1e5 Pa (stops after 30 ms at 0.51 % of d; the full second:
-22 %) and for the 100-grain jammed frictionless pack of the rest-rule test (preset 'fast'),
-whose worst grain crossed the tolerance at 12 ms, was back at 0.36 % of d later and ended the
-second at 0.91 %.
+Measured (mujoco 4.0.1, preset 'balanced' unless said; for the packs that fail, the full last
+round was also run from the same state, and gave the same verdict):
+
+* loose pours of 80 Perlin grains and 150 spheres pass in one round (worst grain 0.14 % and
+  0.28 % of d); the default spec at 300 spheres, seed 0, too (0.38 %);
+* the same at seed 1 fails: 1.04 % of d after 10 ms (the full round: 25 % of d, until every
+  grain slept at 0.12 s);
+* a pack pressed by a lid creeps (the press ends when every grain is slower than the settle
+  speed, ~6 mm/s for 1 cm grains): 120 spheres under 2000 Pa stop after 20 ms at 0.71 % of d
+  (the full second: 13 %), 50 spheres under 1e5 Pa after 30 ms at 0.51 % (22 %); their
+  ``reopen.at_rest`` is False and the re-opened model creeps the same way;
+* the 100-grain jammed frictionless pack of the rest-rule test (preset 'fast'): its worst grain
+  crossed the tolerance at 12 ms, was back at 0.36 % of d later and ended the second at 0.91 %;
+* the paper's frictionless dense pack (500 Perlin grains, amplitude 0.3, shaken), two seeds:
+  0.86 and 0.84 % of d after 20 ms (the full second: 4.0 and 1.0 %), the replay's CPU time
+  halved (26 -> 13 s). Over 16 seeds the last round ran 10-30 ms (the packs' simulated time
+  0.97-0.99 s shorter), a pack's CPU time fell to 0.74x and the interior porosity did not
+  change (0.3193 +- 0.0036 against 0.3193 +- 0.0037; the full round was not rerun for these).
 """
 
 from __future__ import annotations
