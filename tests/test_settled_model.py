@@ -12,7 +12,7 @@ import pytest
 
 from particula_mj import spec as S
 from particula_mj.pack import Pack
-from particula_mj.sim import protocol
+from particula_mj.sim import protocol, settled_model
 from particula_mj.sim.protocol import build_pack
 from particula_mj.sim.settled_model import KEYFRAME, REOPEN_ROUNDS, REOPEN_TIME, REOPEN_TOLERANCE
 
@@ -47,9 +47,26 @@ def perlin_pack(perlin_run):
 
 
 @pytest.fixture(scope="module")
-def lid_pack():
+def lid_run():
+    """The 120-sphere pack pressed at 2000 Pa and MjData.qpos at each wake-up of its re-open
+    replay (the start of each round, then the end)."""
+    wake = settled_model._wake_all
+    states = []
+
+    def recording(m, d):
+        states.append(d.qpos.copy())
+        wake(m, d)
+
     lid = S.Lid(enabled=True, pressure=2000.0)
-    return build_pack(_spec("sphere", 120, protocol="compacted", lid=lid, container=S.Container(size=(1.0, 1.0, 1.0))))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(settled_model, "_wake_all", recording)
+        pack = build_pack(_spec("sphere", 120, protocol="compacted", lid=lid, container=S.Container(size=(1.0, 1.0, 1.0))))
+    return pack, states
+
+
+@pytest.fixture(scope="module")
+def lid_pack(lid_run):
+    return lid_run[0]
 
 
 def _grain_qpos_adr(m, n):
@@ -128,17 +145,35 @@ def test_pressed_pack_keeps_its_lid_where_it_ended(lid_pack):
     assert (moved < 0.01) or not reopen["at_rest"]
 
 
-def test_a_failed_replay_stops_once_its_verdict_is_known(lid_pack):
+def test_a_failed_replay_stops_once_its_verdict_is_known(lid_run):
     """The pressed pack creeps, so its replay fails. Its first round runs the full
     REOPEN_TIME (its end is the last round's start); the last round stops at the first tick
     after which a grain has moved more than REOPEN_TOLERANCE (measured: 20 ms) rather than
-    stepping the rest of the second, and reports how far and how long it ran."""
-    reopen = lid_pack.provenance["reopen"]
+    stepping the rest of the second, and reports how far and how long it ran. The pack is
+    the state that round started from (its grains were moved by the first round)."""
+    pack, states = lid_run
+    reopen = pack.provenance["reopen"]
     assert reopen["rounds"] == REOPEN_ROUNDS and not reopen["at_rest"]
     assert reopen["max_displacement_d"] > REOPEN_TOLERANCE
     assert 0.0 < reopen["round_time"] < 0.5 * REOPEN_TIME
-    timestep = lid_pack.provenance["solver"]["timestep"]
+    timestep = pack.provenance["solver"]["timestep"]
     assert reopen["time"] - reopen["round_time"] == pytest.approx(REOPEN_TIME, abs=timestep)
+    assert len(states) == REOPEN_ROUNDS + 1                       # each round's start, then the end
+    np.testing.assert_array_equal(states[-1], states[REOPEN_ROUNDS - 1])
+    assert not np.array_equal(states[-1], states[0])
+
+
+def test_the_stored_model_creeps_as_reported(lid_pack):
+    """Re-opened and stepped the last round's time, the failed pack's model moves its worst
+    grain the reported displacement. Tolerance 5 % of it (measured: 0.04 %; the MJCF's
+    parameters have 6 significant digits)."""
+    reopen = lid_pack.provenance["reopen"]
+    m, d = lid_pack.to_mujoco()
+    _, adr = _grain_qpos_adr(m, lid_pack.n)
+    p0 = _positions(d, adr).copy()
+    mujoco.mj_step(m, d, nstep=int(round(reopen["round_time"] / m.opt.timestep)))
+    moved = float((np.linalg.norm(_positions(d, adr) - p0, axis=1) / lid_pack.scale).max())
+    assert moved == pytest.approx(reopen["max_displacement_d"], rel=0.05)
 
 
 def test_a_pack_without_a_model_says_so():

@@ -126,9 +126,9 @@ def test_strong_shaking():
 
 @pytest.mark.xfail(strict=False, reason="known failure since the pours run with sleeping off (issue 16; with "
                    "sleeping on in the pour it passes, excess -0.008): this realization is still compacting under "
-                   "the 1e5 Pa lid when the press ends (lid at 0.3 mm/s), the re-open replay finds grains moving 0.47 d "
-                   "and the lid sinking 1.1 mm in 1.03 s (reopen.at_rest False), and in that state grain 7 is "
-                   "unbalanced by 21.90 of its weight where friction carries 21.26 (tolerance 0.2, kept); "
+                   "the 1e5 Pa lid when the press ends (lid at 0.3 mm/s), the re-open replay's first second moves grains "
+                   "0.47 d and the lid 1.1 mm down (reopen.at_rest False), and in that state grain 7 is "
+                   "unbalanced by 18.70 of its weight where friction carries 18.14 (tolerance 0.2, kept); "
                    "docs/validation.md")
 def test_lid_at_high_pressure():
     """Protocol 'compacted' with a lid pressing at 1e5 Pa (about 400 grain layers' weight).

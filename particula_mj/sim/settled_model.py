@@ -27,7 +27,8 @@ therefore replays what a re-opened model does: from the final poses, zero veloci
 every grain awake, it steps up to :data:`REOPEN_TIME` (stopping once every grain sleeps
 again) and measures how far each grain moved. Where no grain moved more than
 :data:`REOPEN_TOLERANCE` of its diameter, that starting state is the pack; otherwise the state
-reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds). Earlier rounds run
+reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds; a pack that still fails
+is the state its last round started from). Earlier rounds run
 their full length, since their end is the next round's start. The last round has no next
 start, so it stops after the first tick (:func:`.settle.tick_steps`) at which some grain is
 more than :data:`REOPEN_TOLERANCE` from its start: the round has failed, and the rest of its
@@ -39,7 +40,13 @@ their ratio is the creep rate over those first ticks from rest.
 Checking after every tick makes the last round stricter only in principle: it fails a pack in
 which some grain is ever more than the tolerance from its start, where the full second judged
 the end alone. A pack that passes is unchanged: its round runs the whole second (or until
-every grain sleeps) and the pack is the state that round started from.
+every grain sleeps) and the pack is the state that round started from. A pack that fails is
+the state its last round started from too (the end of the round before, velocities zero): the
+state that ``max_displacement_d`` and ``round_time`` describe, so its re-opened model creeps
+that far in that time. (The state reached when the last round stops is a few ticks after a
+release from rest, mid-acceleration: for 120 spheres under a lid held at a height, the worst
+grain's force excess was 0.204 of its weight there, against 0.064 at the round's start and
+0.035 after the full second.)
 
 Measured (mujoco 4.0.1, preset 'balanced' unless said; for the packs that fail, the full last
 round was also run from the same state, and gave the same verdict):
@@ -57,8 +64,9 @@ round was also run from the same state, and gave the same verdict):
 * the paper's frictionless dense pack (500 Perlin grains, amplitude 0.3, shaken), two seeds:
   0.86 and 0.84 % of d after 20 ms (the full second: 4.0 and 1.0 %), the replay's CPU time
   halved (26 -> 13 s). Over 16 seeds the last round ran 10-30 ms (the packs' simulated time
-  0.97-0.99 s shorter), a pack's CPU time fell to 0.74x and the interior porosity did not
-  change (0.3193 +- 0.0036 against 0.3193 +- 0.0037; the full round was not rerun for these).
+  0.97-0.99 s shorter), a pack's CPU time fell to 0.66x (0.74x in an earlier run of the same
+  steps: a shared 2-core machine) and the interior porosity did not change (0.3193 +- 0.0036
+  against 0.3193 +- 0.0037; the full round was not rerun for these).
 """
 
 from __future__ import annotations
@@ -127,7 +135,7 @@ def settle_for_reopening(sim: Simulation) -> dict:
         moved = displacement(p0)
         out.update(rounds=k + 1, max_displacement_d=moved, at_rest=moved <= REOPEN_TOLERANCE,
                    round_time=float(d.time - t0))
-        if out["at_rest"]:
+        if out["at_rest"] or last:   # the pack is the state the verdict was measured from
             d.qpos[:], d.act[:], d.ctrl[:] = start
             d.qvel[:] = 0.0
             d.qacc_warmstart[:] = 0.0
