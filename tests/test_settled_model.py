@@ -12,8 +12,9 @@ import pytest
 
 from particula_mj import spec as S
 from particula_mj.pack import Pack
+from particula_mj.sim import protocol, settled_model
 from particula_mj.sim.protocol import build_pack
-from particula_mj.sim.settled_model import KEYFRAME, REOPEN_TOLERANCE
+from particula_mj.sim.settled_model import KEYFRAME, REOPEN_ROUNDS, REOPEN_TIME, REOPEN_TOLERANCE
 
 D = 0.01
 
@@ -25,14 +26,47 @@ def _spec(kind, n, protocol="loose", **kw):
 
 
 @pytest.fixture(scope="module")
-def perlin_pack():
-    return build_pack(_spec("perlin", 80))
+def perlin_run():
+    """The 80-grain Perlin pack and the grains' poses (k, 7) when its re-open replay began."""
+    replay = protocol.settle_for_reopening
+    entry = {}
+
+    def recording(sim):
+        entry["qpos"] = sim.qpos(sim.live()).copy()
+        return replay(sim)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(protocol, "settle_for_reopening", recording)
+        pack = build_pack(_spec("perlin", 80))
+    return pack, entry["qpos"]
 
 
 @pytest.fixture(scope="module")
-def lid_pack():
+def perlin_pack(perlin_run):
+    return perlin_run[0]
+
+
+@pytest.fixture(scope="module")
+def lid_run():
+    """The 120-sphere pack pressed at 2000 Pa and MjData.qpos at each wake-up of its re-open
+    replay (the start of each round, then the end)."""
+    wake = settled_model._wake_all
+    states = []
+
+    def recording(m, d):
+        states.append(d.qpos.copy())
+        wake(m, d)
+
     lid = S.Lid(enabled=True, pressure=2000.0)
-    return build_pack(_spec("sphere", 120, protocol="compacted", lid=lid, container=S.Container(size=(1.0, 1.0, 1.0))))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(settled_model, "_wake_all", recording)
+        pack = build_pack(_spec("sphere", 120, protocol="compacted", lid=lid, container=S.Container(size=(1.0, 1.0, 1.0))))
+    return pack, states
+
+
+@pytest.fixture(scope="module")
+def lid_pack(lid_run):
+    return lid_run[0]
 
 
 def _grain_qpos_adr(m, n):
@@ -76,6 +110,17 @@ def test_perlin_pack_reopens_settled(perlin_pack, tmp_path):
     _check_reopens_at_rest(Pack.load(tmp_path / "p.h5"))
 
 
+def test_a_passing_replay_keeps_the_state_it_started_from(perlin_run):
+    """A pack at rest by the replay is the state the passing round started from, bit for bit
+    (a passing round is never cut short: it runs REOPEN_TIME or until every grain sleeps)."""
+    pack, entry = perlin_run
+    reopen = pack.provenance["reopen"]
+    assert reopen["at_rest"] and reopen["rounds"] == 1      # measured: passes in round 1
+    assert 0.0 < reopen["round_time"] <= REOPEN_TIME
+    np.testing.assert_array_equal(pack.position, entry[:, :3])
+    np.testing.assert_array_equal(pack.quaternion, entry[:, 3:])
+
+
 def test_sphere_pack_reopens_settled():
     _check_reopens_at_rest(build_pack(_spec("sphere", 150)))
 
@@ -98,6 +143,37 @@ def test_pressed_pack_keeps_its_lid_where_it_ended(lid_pack):
     moved = float((np.linalg.norm(_positions(d, adr) - p0, axis=1) / lid_pack.scale).max())
     assert reopen["at_rest"] == (reopen["max_displacement_d"] <= REOPEN_TOLERANCE)
     assert (moved < 0.01) or not reopen["at_rest"]
+
+
+def test_a_failed_replay_stops_once_its_verdict_is_known(lid_run):
+    """The pressed pack creeps, so its replay fails. Its first round runs the full
+    REOPEN_TIME (its end is the last round's start); the last round stops at the first tick
+    after which a grain has moved more than REOPEN_TOLERANCE (measured: 20 ms) rather than
+    stepping the rest of the second, and reports how far and how long it ran. The pack is
+    the state that round started from (its grains were moved by the first round)."""
+    pack, states = lid_run
+    reopen = pack.provenance["reopen"]
+    assert reopen["rounds"] == REOPEN_ROUNDS and not reopen["at_rest"]
+    assert reopen["max_displacement_d"] > REOPEN_TOLERANCE
+    assert 0.0 < reopen["round_time"] < 0.5 * REOPEN_TIME
+    timestep = pack.provenance["solver"]["timestep"]
+    assert reopen["time"] - reopen["round_time"] == pytest.approx(REOPEN_TIME, abs=timestep)
+    assert len(states) == REOPEN_ROUNDS + 1                       # each round's start, then the end
+    np.testing.assert_array_equal(states[-1], states[REOPEN_ROUNDS - 1])
+    assert not np.array_equal(states[-1], states[0])
+
+
+def test_the_stored_model_creeps_as_reported(lid_pack):
+    """Re-opened and stepped the last round's time, the failed pack's model moves its worst
+    grain the reported displacement. Tolerance 5 % of it (measured: 0.04 %; the MJCF's
+    parameters have 6 significant digits)."""
+    reopen = lid_pack.provenance["reopen"]
+    m, d = lid_pack.to_mujoco()
+    _, adr = _grain_qpos_adr(m, lid_pack.n)
+    p0 = _positions(d, adr).copy()
+    mujoco.mj_step(m, d, nstep=int(round(reopen["round_time"] / m.opt.timestep)))
+    moved = float((np.linalg.norm(_positions(d, adr) - p0, axis=1) / lid_pack.scale).max())
+    assert moved == pytest.approx(reopen["max_displacement_d"], rel=0.05)
 
 
 def test_a_pack_without_a_model_says_so():
