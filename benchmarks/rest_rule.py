@@ -8,7 +8,8 @@ above the settle speed at the end means the mean speed decided the rest). Cases:
   frictional  the default spec (friction 0.5, spheres) at ``--n`` grains, ``--protocol``; with
               ``--shape perlin`` its grains are Perlin grains of ``--amplitude`` (32 shapes);
   paper       the paper's frictionless Perlin pack (``gpu/dense_study.py`` ``paper_spec``:
-              monodisperse, ``--amplitude``, dense, ``--preset``).
+              ``--kind`` monodisperse or log-normal (std/mean 0.5, 0.3-3 mean diameters),
+              ``--amplitude``, dense, ``--preset``).
 
 To compare with the rule before this change, run the same command from a checkout of the
 earlier commit; rows are tagged with ``--label``. JSON lines in ``--json`` (resumable).
@@ -33,13 +34,13 @@ from particula_mj import spec as S  # noqa: E402
 
 
 def case_spec(case: str, n: int, seed: int, protocol: str, amplitude: float, preset: str,
-              shape: str = "sphere") -> tuple[S.PackSpec, float]:
+              shape: str = "sphere", kind: str = "monodisperse") -> tuple[S.PackSpec, float]:
     """The spec and its interior band (mean diameters)."""
     if case == "paper":
         sys.path.insert(0, str(Path(__file__).resolve().parent / "gpu"))
         from dense_study import WALL_BAND, paper_spec
 
-        spec = paper_spec("monodisperse", amplitude, n, preset=preset)
+        spec = paper_spec(kind, amplitude, n, preset=preset)
         return S.replace(spec, seed=seed, solver=S.replace(spec.solver, threads=1)), WALL_BAND
     layers = S.PackSpec().layers
     if shape == "perlin":
@@ -70,6 +71,7 @@ def main() -> None:
     ap.add_argument("--protocol", default="loose", choices=("loose", "dense"))
     ap.add_argument("--shape", default="sphere", choices=("sphere", "perlin"), help="frictional case's grains")
     ap.add_argument("--amplitude", type=float, default=0.3)
+    ap.add_argument("--kind", default="monodisperse", choices=("monodisperse", "lognormal"), help="paper case's sizes")
     ap.add_argument("--preset", default="balanced")
     ap.add_argument("--label", default="after")
     ap.add_argument("--json", default="rest_rule.jsonl")
@@ -79,11 +81,13 @@ def main() -> None:
     protocol = "dense" if args.case == "paper" else args.protocol     # the paper's packs are shaken
     shape = "perlin" if args.case == "paper" else args.shape
     key = (args.case, args.n, protocol, shape, args.amplitude if shape == "perlin" else 0.0, args.preset, args.label)
+    if args.case == "paper" and args.kind != "monodisperse":
+        key += (args.kind,)
     done = {tuple(r["key"]) + (r["seed"],) for r in rows}
     for seed in args.seeds:
         if key + (seed,) in done:
             continue
-        spec, band = case_spec(args.case, args.n, seed, protocol, args.amplitude, args.preset, shape)
+        spec, band = case_spec(args.case, args.n, seed, protocol, args.amplitude, args.preset, shape, args.kind)
         row = measure(spec, band, last_rest)
         row.pop("solver", None)
         row.update(key=list(key), seed=seed, load=os.getloadavg()[0])

@@ -353,7 +353,7 @@ class SolverSettings:
         sleep: let settled grains sleep (MuJoCo's island sleeping).
         sleep_tolerance: MuJoCo sleep tolerance.
         settle_speed: m/s; a layer is at rest when every grain is slower, or no grain's mean
-            speed since the last check is (:mod:`particula_mj.sim.rest`).
+            speed over the rest rule's interval is (:mod:`particula_mj.sim.rest`).
         max_layer_time: simulated seconds allowed per layer before the run fails.
         deposition_rate: grains released per simulated second; None: as fast as the
             overlap-free spawn region allows.

@@ -1,5 +1,6 @@
 """The rest rule both backends share (sim/rest.py): the fastest grain, or its mean speed over a
-check, and a jammed frictionless pack that it lets come to rest."""
+check (backend 'cpu': over 0.2 s once a phase is damped), and a jammed frictionless pack that
+it lets come to rest."""
 
 import numpy as np
 import pytest
@@ -7,7 +8,10 @@ import pytest
 from checks import assert_contained
 from particula_mj import spec as S
 from particula_mj.sim.protocol import build_pack
-from particula_mj.sim.rest import mean_speed, mean_speed_of, rest_speed
+from types import SimpleNamespace
+
+from particula_mj.sim import settle as settle_mod
+from particula_mj.sim.rest import MeanSpeedWindow, mean_speed, mean_speed_of, rest_speed
 
 
 def test_mean_speed_is_the_fastest_net_displacement_over_the_interval():
@@ -35,6 +39,74 @@ def test_mean_speed_of_a_changing_grain_set():
     assert mean_speed_of(ids0, before, np.array([2, 9]), now, 0.01) == np.inf
     assert mean_speed_of(ids0[:0], before[:0], np.array([2]), now[:1], 0.01) == np.inf
     assert mean_speed_of(ids0, before, ids0, before, 0.0) == np.inf
+
+
+
+def jitter_and_slide(k: int, slide_speed: float) -> np.ndarray:
+    """(2, 3) positions at check k (0.01 s apart): grain 0 jumps 0.3 mm back and forth at
+    every check (0.03 m/s over one check, no net motion), grain 1 slides steadily."""
+    return np.array([[0.0003 * (k % 2), 0.0, 0.0], [slide_speed * 0.01 * k, 0.0, 0.0]])
+
+
+def test_mean_speed_window_sees_through_jitter_but_not_through_sliding():
+    ids = np.array([3, 8])
+    one_check, long = MeanSpeedWindow(0.01), MeanSpeedWindow(0.2)
+    a = [one_check.update(ids, jitter_and_slide(k, 0.001), 0.01 * k) for k in range(40)]
+    b = [long.update(ids, jitter_and_slide(k, 0.001), 0.01 * k) for k in range(40)]
+    assert a[0] == b[0] == np.inf
+    np.testing.assert_allclose(a[1:], 0.03)                  # over one check the jitter shows
+    np.testing.assert_allclose(b[1], 0.03)                   # a young window is a short one
+    np.testing.assert_allclose(b[20:], 0.001)                # over 0.2 s only the slide is left
+    assert max(b[2:20]) <= 0.03 / 2 + 1e-12                  # the interval grows check by check
+    # a steady slide is as fast over any window as at any instant
+    fast = MeanSpeedWindow(0.2)
+    c = [fast.update(ids, jitter_and_slide(k, 0.02), 0.01 * k) for k in range(40)]
+    np.testing.assert_allclose(c[20:], 0.02)
+
+
+class ScriptedPack:
+    """A stand-in for :class:`particula_mj.sim.cpu.Simulation` whose two grains follow
+    :func:`jitter_and_slide` (instant speeds 0.05 m/s each), for the settle loop alone."""
+
+    def __init__(self, slide_speed: float):
+        self.opts = SimpleNamespace(timestep=0.001, settle_speed=0.005, quench_tau=0.03)
+        self.data = SimpleNamespace(time=0.0)
+        self.slide_speed, self.k, self.damping = slide_speed, 0, []
+
+    def step(self, nstep):
+        self.data.time += nstep * self.opts.timestep
+        self.k += 1
+
+    def live(self):
+        return np.array([0, 1])
+
+    def qpos(self, ids):
+        return np.hstack([jitter_and_slide(self.k, self.slide_speed), np.zeros((2, 4))])[ids]
+
+    def speeds(self, ids):
+        return np.full(len(ids), 0.05)
+
+    def set_damping(self, tau):
+        self.damping.append(tau)
+
+
+@pytest.mark.parametrize("slide_speed", [0.001, 0.02])
+def test_settle_loop_widens_the_mean_speed_interval_only_once_damped(slide_speed):
+    """Undamped, the jittering grain keeps the pack from rest (its mean speed over a tick is
+    6x the settle speed 0.005 m/s); damped from 1 s, the 0.2 s interval lets it rest, unless a
+    grain slides steadily faster than the settle speed (0.02 m/s), which never rests."""
+    undamped = settle_mod.settle(ScriptedPack(slide_speed), 0.0, 2.0, "test")
+    assert not undamped.at_rest
+    pack = ScriptedPack(slide_speed)
+    damped = settle_mod.settle(pack, 0.0, 3.0, "test", quench_after=1.0)
+    assert damped.quenched_after == pytest.approx(1.0, abs=0.011) and pack.damping == [0.03, None]
+    if slide_speed < pack.opts.settle_speed:
+        # at rest once the interval reaches 0.005 m/s x t > 0.0003 m (0.06 s after the quench)
+        # and three checks in a row are calm
+        assert damped.at_rest and 1.05 < damped.time < 1.0 + settle_mod.QUENCHED_WINDOW_SECONDS
+        assert damped.mean_speed < pack.opts.settle_speed < damped.max_speed
+    else:
+        assert not damped.at_rest and damped.mean_speed == pytest.approx(slide_speed, rel=0.02)
 
 
 def jammed_spec() -> S.PackSpec:

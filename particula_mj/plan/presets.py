@@ -68,7 +68,7 @@ class SolverOptions:
         sleep: island sleeping on.
         sleep_tolerance: MuJoCo sleep tolerance (velocity scale, m/s).
         settle_speed: m/s, a layer is at rest when every grain is slower, or no grain's mean
-            speed since the last check is (:mod:`..sim.rest`).
+            speed over the rest rule's interval is (:mod:`..sim.rest`).
         max_layer_time: simulated s per layer before the run fails.
         deposition_rate: grains per simulated s, or None (as fast as space allows).
         drop_height: release height above the pile, in mean diameters.

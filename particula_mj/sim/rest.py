@@ -2,10 +2,11 @@
 
 At each check (a settle tick of backend 'cpu', :mod:`.settle`; a chunk end of backend 'mjx',
 :mod:`.mjx.protocol`) the pack's *rest speed* is its fastest grain's speed at that instant,
-or, if lower, the fastest *mean* speed of a grain since the previous check (net displacement
-over the interval, :func:`mean_speed`). A pack is at rest once its rest speed has been below
-the phase's threshold at several checks in a row (the threshold and the count are each
-backend's own).
+or, if lower, the fastest *mean* speed of a grain over a recent interval (net displacement
+over the interval, :func:`mean_speed`; backend 'cpu': the last 0.2 s of ticks,
+:data:`.settle.MEAN_WINDOW_SECONDS`; backend 'mjx': since the previous chunk end). A pack is
+at rest once its rest speed has been below the phase's threshold at several checks in a row
+(the threshold, the interval and the count are each backend's own).
 
 The mean speed recognises a jammed frictionless pack: with nothing but the contacts' normal
 damping, its grains jitter in their cages (solver noise) faster than the settle speed at any
@@ -15,6 +16,8 @@ Numpy only, so that the device side of backend 'mjx' can use it.
 """
 
 from __future__ import annotations
+
+from collections import deque
 
 import numpy as np
 
@@ -53,6 +56,35 @@ def mean_speed_of(ids_before: np.ndarray, start: np.ndarray, ids: np.ndarray, en
     return float(mean_speed(start[at], end, interval))
 
 
+class MeanSpeedWindow:
+    """The fastest grain's mean speed over the last ``window`` s of checks.
+
+    Feed it each check's grains (:meth:`update`); it compares them with the newest earlier
+    check at least ``window`` s old (or the oldest it has, early in a phase: a shorter
+    interval, which can only give a higher mean speed to a jittering grain).
+
+    Args:
+        window: simulated s (> 0).
+    """
+
+    def __init__(self, window: float):
+        self.window = float(window)
+        self._past: deque = deque()          # (ids, (k, 3) positions, time), oldest first
+
+    def update(self, ids: np.ndarray, pos: np.ndarray, time: float) -> float:
+        """The check now: (k,) sorted grain ids, their (k, 3) positions (m), simulated s.
+
+        Returns:
+            :func:`mean_speed_of` since the reference check, m/s (inf at the first check).
+        """
+        past = self._past
+        while len(past) > 1 and time - past[1][2] >= self.window * (1 - 1e-9):
+            past.popleft()
+        speed = mean_speed_of(*past[0][:2], ids, pos, time - past[0][2]) if past else float("inf")
+        past.append((np.array(ids), np.array(pos, float), float(time)))
+        return speed
+
+
 def rest_speed(fastest, mean) -> np.ndarray:
     """The speed a rest test compares with its threshold: the fastest grain's speed now
     (..., m/s) or, if lower, the fastest mean speed since the last check (..., m/s;
@@ -60,4 +92,4 @@ def rest_speed(fastest, mean) -> np.ndarray:
     return np.minimum(np.asarray(fastest, float), np.asarray(mean, float))
 
 
-__all__ = ["mean_speed", "mean_speed_of", "rest_speed"]
+__all__ = ["mean_speed", "mean_speed_of", "MeanSpeedWindow", "rest_speed"]

@@ -2,8 +2,9 @@
 
 A tick is :data:`TICK_SECONDS` of simulated time (whole timesteps, :func:`tick_steps`). The
 rest test: the live (released, not cemented) grains' rest speed (:mod:`.rest`: the fastest
-grain's speed, or, if lower, the fastest grain's mean speed over the tick, which recognises a
-jammed frictionless pack jittering in place) below ``solver.settle_speed`` at
+grain's speed, or, if lower, the fastest grain's mean speed over the tick, or over the last
+:data:`QUENCHED_WINDOW_SECONDS` once the phase is damped; it recognises a jammed frictionless
+pack jittering in place) below ``solver.settle_speed`` at
 :data:`SETTLE_CHECKS` tick ends in a row, and at least ``min_time`` s simulated. A phase may
 add its own condition (the lid: still) and hooks before and after each tick (shaking, the lid's
 force ramp, a penetration record). :class:`Progress` is the optional terminal bar: released
@@ -22,12 +23,22 @@ import mujoco
 from ..errors import LayerNotSettled
 from ..plan.presets import SolverOptions
 from .cpu import RELEASED, Simulation
-from .rest import mean_speed_of, rest_speed
+from .rest import MeanSpeedWindow, rest_speed
 
 TICK_SECONDS = 0.01
 """Simulated time between release/settle checks, s."""
 SETTLE_CHECKS = 3
 """Consecutive checks below the settle speed that count as 'at rest'."""
+QUENCHED_WINDOW_SECONDS = 0.2
+"""Simulated s over which a grain's mean speed (net displacement / time) is taken at a tick
+end once a rest phase is damped (the quench; before it, over the tick; fewer s in the first
+ticks after it). Damping stops a rocking or bouncing grain within a few of its time constants
+(~0.03 s for 1 cm grains), but solver noise keeps some grains of a jammed frictionless pack
+jittering in their cages by up to ~0.3 mm (0.05 of their diameter; the ninth session's
+log-normal Perlin pack, benchmarks/RESULTS.md): over one 0.01 s tick that is 0.03 m/s, ten
+times its settle speed, over 0.2 s 0.0015 m/s. A grain that falls, slides or circles moves
+as fast on average over any interval as at any instant. Undamped phases keep the one-tick
+interval, so packs that rest before their quench rest exactly as before."""
 
 
 def show_progress(progress: bool | str) -> bool:
@@ -67,8 +78,8 @@ class Progress:
             self.bar.refresh()
 
     def settling(self, phase: str, max_speed: float, settle_speed: float, sim_time: float) -> None:
-        """The rest speed (:mod:`.rest`: the fastest live grain, or its mean speed over the tick
-        if lower) against the settle speed, m/s."""
+        """The rest speed (:mod:`.rest`: the fastest live grain, or its mean speed if lower)
+        against the settle speed, m/s."""
         if self.bar is None:
             return
         self.bar.set_description(f"{phase}: settling", refresh=False)
@@ -133,8 +144,9 @@ class Settled:
         at_rest: the rest test passed (False: ``max_time`` ran out).
         time: simulated seconds spent.
         max_speed: fastest live grain at the last tick, m/s.
-        mean_speed: fastest live grain's mean speed over the last tick (net displacement / tick),
-            m/s (inf: a grain was released during it).
+        mean_speed: fastest live grain's mean speed at the last tick (net displacement over the
+            tick, or over up to :data:`QUENCHED_WINDOW_SECONDS` once damped), m/s (inf: a grain
+            was released during it).
         quenched_after: simulated s after which the grains' motion was damped (None: never).
     """
 
@@ -182,11 +194,12 @@ def _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, 
     t0 = sim.data.time
     calm = 0
     quenched = None
-    last = None                                  # (live ids, (k, 3) positions, time) at the last tick end
+    window = MeanSpeedWindow(nstep * sim.opts.timestep)  # one tick, until the quench
     while True:
         if quenched is None and sim.data.time - t0 >= quench_after:
             quenched = sim.data.time - t0
             sim.set_damping(sim.opts.quench_tau)
+            window.window = QUENCHED_WINDOW_SECONDS
         if on_tick is not None:
             on_tick(sim)
         sim.step(nstep)
@@ -195,8 +208,7 @@ def _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, 
         live = sim.live()
         pos = sim.qpos(live)[:, :3]
         vmax = float(sim.speeds(live).max()) if len(live) else 0.0
-        vmean = math.inf if last is None else mean_speed_of(last[0], last[1], live, pos, sim.data.time - last[2])
-        last = (live, pos, sim.data.time)
+        vmean = window.update(live, pos, sim.data.time)
         speed = float(rest_speed(vmax, vmean))
         calm = calm + 1 if speed < sim.opts.settle_speed and (still is None or still()) else 0
         elapsed = sim.data.time - t0
@@ -214,7 +226,7 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
     come to rest is an error.
 
     Returns:
-        diagnostics: simulated time, final max speed and mean speed over the last tick (m/s),
+        diagnostics: simulated time, final max speed and mean speed (m/s, :class:`Settled`),
         kinetic energy, and when the motion was damped (``quenched_after``, s; None: never).
 
     Raises:
@@ -225,12 +237,12 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
         damped = f", damped from {out.quenched_after:.2f} s" if out.quenched_after is not None else ""
         raise LayerNotSettled(
             f"{label}: not at rest after {out.time:.2f} s simulated (fastest grain {out.max_speed:.3g} m/s, fastest "
-            f"mean speed over the last tick {out.mean_speed:.3g} m/s, settle speed {sim.opts.settle_speed:.3g} m/s"
+            f"mean speed {out.mean_speed:.3g} m/s, settle speed {sim.opts.settle_speed:.3g} m/s"
             f"{damped}): raise solver.max_layer_time, or use preset 'accurate' / a smaller solver.timestep if grains "
             f"keep jittering")
     return {"time": out.time, "max_speed": out.max_speed, "mean_speed": out.mean_speed,
             "kinetic_energy": sim.kinetic_energy(), "quenched_after": out.quenched_after}
 
 
-__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "Progress", "set_sleep", "tick_steps", "report", "Settled", "settle",
+__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "QUENCHED_WINDOW_SECONDS", "Progress", "set_sleep", "tick_steps", "report", "Settled", "settle",
            "run_until_rest"]
