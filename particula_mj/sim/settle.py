@@ -34,9 +34,9 @@ QUENCHED_WINDOW_SECONDS = 0.2
 end once a rest phase is damped (the quench; before it, over the tick; fewer s in the first
 ticks after it). Damping stops a rocking or bouncing grain within a few of its time constants
 (~0.03 s for 1 cm grains), but solver noise keeps some grains of a jammed frictionless pack
-jittering in their cages by up to ~0.3 mm (0.05 of their diameter; the ninth session's
-log-normal Perlin pack, benchmarks/RESULTS.md): over one 0.01 s tick that is 0.03 m/s, ten
-times its settle speed, over 0.2 s 0.0015 m/s. A grain that falls, slides or circles moves
+rattling in their cages, within ~0.4 mm (0.07 of the grain's diameter; a log-normal Perlin
+pack, benchmarks/RESULTS.md "The rest rule once damped"): over one 0.01 s tick that reads as
+up to 0.03 m/s, ten times its settle speed, over 0.2 s as at most 0.002 m/s. A grain that falls, slides or circles moves
 as fast on average over any interval as at any instant. Undamped phases keep the one-tick
 interval, so packs that rest before their quench rest exactly as before."""
 
