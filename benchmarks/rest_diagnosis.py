@@ -54,8 +54,8 @@ def recording_loop(phases: list, keep: int, tick_rule: bool):
             if not tick_rule and s.damping_tau is not None:
                 window.window = settle.QUENCHED_WINDOW_SECONDS
             window.update(live, pos, s.data.time)
-            past = window._past[0]                     # the check it compared with (itself at the first)
-            if past[2] >= s.data.time or len(past[0]) != len(live) or np.any(past[0] != live):
+            past = window.reference                    # the check it compared with
+            if past is None or len(past[0]) != len(live) or np.any(past[0] != live):
                 return
             mean = np.linalg.norm(pos - past[1], axis=1) / (s.data.time - past[2])
             speed = s.speeds(live)

@@ -3,8 +3,9 @@
 At each check (a settle tick of backend 'cpu', :mod:`.settle`; a chunk end of backend 'mjx',
 :mod:`.mjx.protocol`) the pack's *rest speed* is its fastest grain's speed at that instant,
 or, if lower, the fastest *mean* speed of a grain over a recent interval (net displacement
-over the interval, :func:`mean_speed`; backend 'cpu': the last 0.2 s of ticks,
-:data:`.settle.MEAN_WINDOW_SECONDS`; backend 'mjx': since the previous chunk end). A pack is
+over the interval, :func:`mean_speed`; backend 'cpu': the last tick, or the last 0.2 s once
+a rest phase is damped, :data:`.settle.QUENCHED_WINDOW_SECONDS`; backend 'mjx': since the
+previous chunk end). A pack is
 at rest once its rest speed has been below the phase's threshold at several checks in a row
 (the threshold, the interval and the count are each backend's own).
 
@@ -64,11 +65,17 @@ class MeanSpeedWindow:
     interval, which can only give a higher mean speed to a jittering grain).
 
     Args:
-        window: simulated s (> 0).
+        window: simulated s (>= 0; 0 or less than the checks' spacing: the previous check).
+
+    Attributes:
+        window: may be changed between updates (a phase that is damped widens it).
+        reference: (ids, (k, 3) positions, time) of the check the last update compared
+            with (None before the second update).
     """
 
     def __init__(self, window: float):
         self.window = float(window)
+        self.reference: tuple | None = None
         self._past: deque = deque()          # (ids, (k, 3) positions, time), oldest first
 
     def update(self, ids: np.ndarray, pos: np.ndarray, time: float) -> float:
@@ -80,6 +87,7 @@ class MeanSpeedWindow:
         past = self._past
         while len(past) > 1 and time - past[1][2] >= self.window * (1 - 1e-9):
             past.popleft()
+        self.reference = past[0] if past else None
         speed = mean_speed_of(*past[0][:2], ids, pos, time - past[0][2]) if past else float("inf")
         past.append((np.array(ids), np.array(pos, float), float(time)))
         return speed

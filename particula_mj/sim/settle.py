@@ -36,9 +36,10 @@ ticks after it). Damping stops a rocking or bouncing grain within a few of its t
 (~0.03 s for 1 cm grains), but solver noise keeps some grains of a jammed frictionless pack
 rattling in their cages, within ~0.4 mm (0.07 of the grain's diameter; a log-normal Perlin
 pack, benchmarks/RESULTS.md "The rest rule once damped"): over one 0.01 s tick that reads as
-up to 0.03 m/s, ten times its settle speed, over 0.2 s as at most 0.002 m/s. A grain that falls, slides or circles moves
-as fast on average over any interval as at any instant. Undamped phases keep the one-tick
-interval, so packs that rest before their quench rest exactly as before."""
+up to 0.03 m/s, ten times its settle speed, over 0.2 s as at most 0.002 m/s. A grain that
+falls, slides or circles moves as fast on average over any interval as at any instant.
+Undamped phases keep the one-tick interval, so packs that rest before their quench rest
+exactly as before."""
 
 
 def show_progress(progress: bool | str) -> bool:
