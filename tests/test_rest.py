@@ -68,10 +68,10 @@ class ScriptedPack:
     """A stand-in for :class:`particula_mj.sim.cpu.Simulation` whose two grains follow
     :func:`jitter_and_slide` (instant speeds 0.05 m/s each), for the settle loop alone."""
 
-    def __init__(self, slide_speed: float):
+    def __init__(self, slide_speed: float, instant_speed: float = 0.05):
         self.opts = SimpleNamespace(timestep=0.001, settle_speed=0.005, quench_tau=0.03)
         self.data = SimpleNamespace(time=0.0)
-        self.slide_speed, self.k, self.damping = slide_speed, 0, []
+        self.slide_speed, self.instant_speed, self.k, self.damping = slide_speed, instant_speed, 0, []
 
     def step(self, nstep):
         self.data.time += nstep * self.opts.timestep
@@ -84,10 +84,13 @@ class ScriptedPack:
         return np.hstack([jitter_and_slide(self.k, self.slide_speed), np.zeros((2, 4))])[ids]
 
     def speeds(self, ids):
-        return np.full(len(ids), 0.05)
+        return np.full(len(ids), self.instant_speed)
 
     def set_damping(self, tau):
         self.damping.append(tau)
+
+    def kinetic_energy(self):
+        return 0.0
 
 
 @pytest.mark.parametrize("slide_speed", [0.001, 0.02])
@@ -148,3 +151,20 @@ def test_a_jammed_frictionless_pack_comes_to_rest_in_balance():
         assert_contained(pack)
         assert prov["reopen"]["max_displacement_d"] < 0.05, seed
     assert jittered >= 1
+
+
+def test_a_violent_rattler_at_rest_by_its_mean_speed_warns():
+    """A damped phase that rests by the mean speed while a grain moves at 40 settle speeds
+    (over VIOLENT_RATTLE = 20) warns; at 10 (the test above) it does not."""
+    import warnings
+
+    calm = ScriptedPack(0.001, instant_speed=0.2)
+    calm.opts.quench_after, calm.opts.quench_tau = 1.0, 0.03
+    with pytest.warns(UserWarning, match="40x the settle speed"):
+        out = settle_mod.run_until_rest(calm, 0.0, 3.0, "test")
+    assert out["max_speed"] == 0.2
+    quiet = ScriptedPack(0.001)
+    quiet.opts.quench_after = 1.0
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        settle_mod.run_until_rest(quiet, 0.0, 3.0, "test")

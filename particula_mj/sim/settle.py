@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 import sys
+import warnings
 from dataclasses import dataclass
 from typing import Callable
 
@@ -40,6 +41,12 @@ up to 0.03 m/s, ten times its settle speed, over 0.2 s as at most 0.002 m/s. A g
 falls, slides or circles moves as fast on average over any interval as at any instant.
 Undamped phases keep the one-tick interval, so packs that rest before their quench rest
 exactly as before."""
+VIOLENT_RATTLE = 20.0
+"""A rest phase that ends by the mean speed while its fastest grain moves faster than this
+many settle speeds (0.6 sqrt(g d_min) at preset 'balanced': the speed of a fall through a
+fifth of the smallest diameter) warns: such a grain is not jittering in its cage but held in
+a contact the solver cannot resolve (the ninth session's 2500-grain log-normal Perlin pack:
+0.276 m/s, 80 settle speeds, its deepest contact 8 % of d_min)."""
 
 
 def show_progress(progress: bool | str) -> bool:
@@ -241,9 +248,14 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
             f"mean speed {out.mean_speed:.3g} m/s, settle speed {sim.opts.settle_speed:.3g} m/s"
             f"{damped}): raise solver.max_layer_time, or use preset 'accurate' / a smaller solver.timestep if grains "
             f"keep jittering")
+    if out.max_speed > VIOLENT_RATTLE * sim.opts.settle_speed:
+        warnings.warn(f"{label}: at rest by the grains' mean speed ({out.mean_speed:.3g} m/s) while the fastest grain "
+                      f"moves at {out.max_speed:.3g} m/s in place ({out.max_speed / sim.opts.settle_speed:.0f}x the "
+                      f"settle speed {sim.opts.settle_speed:.3g} m/s): a contact the solver does not resolve; check the "
+                      f"pack's deepest contact, or use preset 'accurate' / a smaller solver.timestep", stacklevel=2)
     return {"time": out.time, "max_speed": out.max_speed, "mean_speed": out.mean_speed,
             "kinetic_energy": sim.kinetic_energy(), "quenched_after": out.quenched_after}
 
 
-__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "QUENCHED_WINDOW_SECONDS", "Progress", "set_sleep", "tick_steps", "report", "Settled", "settle",
+__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "QUENCHED_WINDOW_SECONDS", "VIOLENT_RATTLE", "Progress", "set_sleep", "tick_steps", "report", "Settled", "settle",
            "run_until_rest"]
