@@ -38,7 +38,7 @@ def grain_contacts(sim, grain: int) -> tuple[int, float]:
     return int(mine.sum()), float(depth.max()) if len(depth) else 0.0
 
 
-def recording_loop(phases: list, keep: int, tick_rule: bool):
+def recording_loop(phases: list, keep: int):
     """A settle loop that records each tick (wraps ``settle._settle_loop``)."""
     inner = settle._settle_loop
 
@@ -51,7 +51,7 @@ def recording_loop(phases: list, keep: int, tick_rule: bool):
                 after_tick(s)
             live = s.live()
             pos = s.qpos(live)[:, :3]
-            if not tick_rule and s.damping_tau is not None:
+            if s.damping_tau is not None:                # damped: the loop's interval (0 with --tick-rule)
                 window.window = settle.QUENCHED_WINDOW_SECONDS
             window.update(live, pos, s.data.time)
             past = window.reference                    # the check it compared with
@@ -85,10 +85,13 @@ def main() -> None:
     ap.add_argument("--keep", type=int, default=400, help="ticks kept per phase (the last ones)")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args()
+    for name, low in (("k", 0), ("keep", 1)):
+        if getattr(args, name) < low:
+            ap.exit(2, f"{name} = {getattr(args, name)}: must be >= {low}\n")
     if args.tick_rule:
         settle.QUENCHED_WINDOW_SECONDS = 0.0          # the window never grows past one tick
     phases: list = []
-    settle._settle_loop = recording_loop(phases, args.keep, args.tick_rule)
+    settle._settle_loop = recording_loop(phases, args.keep)
     row = validation.run_job(args.case, "small", args.k)
     tmp = args.out.with_suffix(".part")
     tmp.write_text(json.dumps(dict(row=row, tick_rule=args.tick_rule, phases=phases)))

@@ -2,15 +2,16 @@
 check (backend 'cpu': over 0.2 s once a phase is damped), and a jammed frictionless pack that
 it lets come to rest."""
 
+import warnings
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 
 from checks import assert_contained
 from particula_mj import spec as S
-from particula_mj.sim.protocol import build_pack
-from types import SimpleNamespace
-
 from particula_mj.sim import settle as settle_mod
+from particula_mj.sim.protocol import build_pack
 from particula_mj.sim.rest import MeanSpeedWindow, mean_speed, mean_speed_of, rest_speed
 
 
@@ -39,7 +40,6 @@ def test_mean_speed_of_a_changing_grain_set():
     assert mean_speed_of(ids0, before, np.array([2, 9]), now, 0.01) == np.inf
     assert mean_speed_of(ids0[:0], before[:0], np.array([2]), now[:1], 0.01) == np.inf
     assert mean_speed_of(ids0, before, ids0, before, 0.0) == np.inf
-
 
 
 def jitter_and_slide(k: int, slide_speed: float) -> np.ndarray:
@@ -156,12 +156,10 @@ def test_a_jammed_frictionless_pack_comes_to_rest_in_balance():
 def test_a_violent_rattler_at_rest_by_its_mean_speed_warns():
     """A damped phase that rests by the mean speed while a grain moves at 40 settle speeds
     (over VIOLENT_RATTLE = 20) warns; at 10 (the test above) it does not."""
-    import warnings
-
-    calm = ScriptedPack(0.001, instant_speed=0.2)
-    calm.opts.quench_after, calm.opts.quench_tau = 1.0, 0.03
+    violent = ScriptedPack(0.001, instant_speed=0.2)
+    violent.opts.quench_after = 1.0
     with pytest.warns(UserWarning, match="40x the settle speed"):
-        out = settle_mod.run_until_rest(calm, 0.0, 3.0, "test")
+        out = settle_mod.run_until_rest(violent, 0.0, 3.0, "test")
     assert out["max_speed"] == 0.2
     quiet = ScriptedPack(0.001)
     quiet.opts.quench_after = 1.0

@@ -95,7 +95,7 @@ class MeanSpeedWindow:
 
 def rest_speed(fastest, mean) -> np.ndarray:
     """The speed a rest test compares with its threshold: the fastest grain's speed now
-    (..., m/s) or, if lower, the fastest mean speed since the last check (..., m/s;
+    (..., m/s) or, if lower, the fastest mean speed over the rule's interval (..., m/s;
     :func:`mean_speed`, ``inf`` where unknown)."""
     return np.minimum(np.asarray(fastest, float), np.asarray(mean, float))
 

@@ -43,8 +43,8 @@ Undamped phases keep the one-tick interval, so packs that rest before their quen
 exactly as before."""
 VIOLENT_RATTLE = 20.0
 """A rest phase that ends by the mean speed while its fastest grain moves faster than this
-many settle speeds (0.6 sqrt(g d_min) at preset 'balanced': the speed of a fall through a
-fifth of the smallest diameter) warns: such a grain is not jittering in its cage but held in
+many settle speeds (0.4 sqrt(g d_min) at preset 'balanced': the speed of a fall through 0.08
+of the smallest diameter) warns: such a grain is not jittering in its cage but held in
 a contact the solver cannot resolve (the ninth session's 2500-grain log-normal Perlin pack:
 0.276 m/s, 80 settle speeds, its deepest contact 8 % of d_min)."""
 
@@ -257,5 +257,5 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
             "kinetic_energy": sim.kinetic_energy(), "quenched_after": out.quenched_after}
 
 
-__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "QUENCHED_WINDOW_SECONDS", "VIOLENT_RATTLE", "Progress", "set_sleep", "tick_steps", "report", "Settled", "settle",
-           "run_until_rest"]
+__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "QUENCHED_WINDOW_SECONDS", "VIOLENT_RATTLE", "Progress", "set_sleep",
+           "tick_steps", "report", "Settled", "settle", "run_until_rest"]
