@@ -404,7 +404,10 @@ batch; docs/mjx.md). Its results are committed as `benchmarks/gpu/results/study.
 a realization: interior porosity with a 2-diameter band, bulk porosity, coordination,
 deepest contact, simulated time, status); this section only reads and plots them, once they
 are there (benchmarks/RESULTS.md, "The headline study on one GPU", says how they are made and
-what has been run). The sections below run the sweep itself on this machine's CPU."""),
+what has been run). Run so far (one H200, 2026-12-21): monodisperse grains at amplitudes 0, 0.2,
+0.4, 0.6 and 1.0, 8 realizations each, 39 of the 40 at rest within the 9 s cap; the log-normal
+kind and amplitudes 0.1, 0.3 and 0.8 are not run yet. The sections below run the sweep itself
+on this machine's CPU."""),
     ("code", """\
 import csv
 
@@ -542,7 +545,7 @@ FIGURES = {
     "grain_shapes.ipynb": ["grain_gallery.png", "shape_metrics.png"],
     "packing_structure.ipynb": ["sphere_packs.png", "porosity_profiles.png", "coordination.png",
                                 "spheroid_solid_fraction.png"],
-    "porosity_vs_perlin_amplitude.ipynb": ["porosity_vs_amplitude.png"],
+    "porosity_vs_perlin_amplitude.ipynb": ["porosity_vs_amplitude_gpu.png", "porosity_vs_amplitude.png"],
 }
 """Figure files (under ``figures/``) each notebook writes; checked by tests/test_notebooks.py."""
 
