@@ -7,6 +7,7 @@ and freezing. The same code on MuJoCo Warp (impl='warp') is checked on the devic
 """
 
 import math
+import warnings
 
 import mujoco
 import numpy as np
@@ -172,3 +173,105 @@ def test_warp_runs_the_compacted_protocol_on_a_gpu():
     target = specs[0].lid.pressure * plan.layout.lid_area
     for p in mproto.finish_protocol_packs(plan, res):
         assert abs(p.lid.force - target) <= 0.02 * target and math.isfinite(p.lid.height)
+
+
+class ScriptedStepper:
+    """A stand-in for the device stepper: released grains stay where they are staged, except
+    grain 0 of world w, which moves by ``motion(w, k)`` (m, along x) at chunk end k; every
+    released world reports a fastest grain of ``fastest[w]`` m/s. It lets the batched rest
+    rule be tested exactly, without a simulation."""
+
+    def __init__(self, plan, motion, fastest, chunk_steps=10):
+        self.model = plan.mjx_model
+        self.nworld = len(plan.specs)
+        self.controls = mproto.Controls.of(self.model)
+        self.layout = grain_layout(self.model)
+        self.segments, self.chunk_steps, self.lid_hold_damping = 1, chunk_steps, 0.0
+        self.motion, self.fastest = motion, np.asarray(fastest, float)
+
+    def start(self, qpos):
+        self.base, self.step = np.array(qpos, float), 0
+
+    def snapshot(self):
+        return {"base": self.base.copy()}
+
+    def restore(self, state, step):
+        self.base, self.step = state["base"].copy(), step
+
+    def chunk(self, inp, vcap):
+        self.step += self.chunk_steps
+        k = self.step // self.chunk_steps
+        qpos = self.base.copy()
+        x0 = self.layout.qposadr[0]
+        for w in range(self.nworld):
+            qpos[w, x0] += self.motion(w, k)
+        released = (np.asarray(inp.release) <= self.step).any(axis=1) & ~np.asarray(inp.frozen)
+        zero = np.zeros(self.nworld)
+        return {"qpos": qpos, "max_speed": np.where(released, self.fastest, 0.0), "lid_speed": zero,
+                "peak_nacon": zero, "peak_nefc": zero}
+
+
+def scripted_plan(worlds):
+    """A loose 8-sphere plan; settle speed 0.02 m/s (the batch freezes below 0.01), damped
+    0.2 s into a bed's rest, at most 1.5 s a phase."""
+    spec = spheres_spec(protocol="loose", layers=(S.Layer(rest_time=0.05),), lid=S.Lid(),
+                        solver=S.SolverSettings(timestep=0.002, max_layer_time=1.5, settle_speed=0.02,
+                                                quench_after=0.2))
+    return mproto.plan_protocol_batch(realization_specs(spec, worlds), "jax")
+
+
+JITTER = 5e-4     # m: +-0.5 mm every 0.02 s chunk, a chunk-mean speed of 0.05 m/s (5x the freeze speed)
+
+
+def jitter_or_slide(w, k):
+    """World 0's grain jitters in place; world 1's slides at 0.04 m/s (4x the freeze speed)."""
+    return JITTER * (-1) ** k if w == 0 else 0.04 * 0.02 * k
+
+
+def test_a_damped_world_rests_when_its_grains_only_jitter_and_not_when_one_slides():
+    """Before the quench the chunk-mean speed of the jittering grain (0.05 m/s) keeps world 0
+    from resting; once damped, its mean speed over 0.2 s is ~0 and it rests within the window
+    plus REST_CHUNKS chunks. World 1's sliding grain is as fast on average over any window:
+    it never rests and fails at max_layer_time."""
+    plan = scripted_plan(2)
+    st = ScriptedStepper(plan, jitter_or_slide, fastest=[0.06, 0.06])
+    res = mproto.run_protocol(st, plan, max_time=3.0)
+    jitter, slide = res.worlds
+    assert res.phase[0] == mproto.DONE and res.phase[1] == mproto.FAILED
+    damped_at = jitter["quenched"][0][1] * plan.mjx_model.opt.timestep
+    rested_at = jitter["events"][-1][1]
+    assert damped_at < rested_at <= damped_at + 0.2 + (mproto.REST_CHUNKS + 1) * 0.02 + 1e-9
+    assert "not at rest after" in slide["failure"]
+    assert "rattles" not in jitter
+
+
+def test_a_resumed_batch_keeps_each_worlds_mean_speed_window():
+    """Stopped after every chunk (a deadline already past) and resumed from the checkpoint,
+    the batch ends exactly as uninterrupted: the windows travel in the checkpoint."""
+    plan = scripted_plan(2)
+    whole = mproto.run_protocol(ScriptedStepper(plan, jitter_or_slide, [0.06, 0.06]), plan, max_time=3.0)
+    st = ScriptedStepper(plan, jitter_or_slide, [0.06, 0.06])
+    res = mproto.run_protocol(st, plan, max_time=3.0, deadline=0.0)
+    calls = 1
+    while res.checkpoint is not None:
+        res = mproto.run_protocol(st, plan, max_time=3.0, deadline=0.0, resume=res.checkpoint)
+        calls += 1
+    assert calls > 20
+    np.testing.assert_equal([w["events"] for w in res.worlds], [w["events"] for w in whole.worlds])  # nan == nan
+    assert list(res.phase) == list(whole.phase)
+
+
+def test_a_rest_by_the_mean_speed_with_a_violent_rattle_warns():
+    """The jittering world rests as above; with its fastest grain at 0.5 m/s (25 settle speeds,
+    over VIOLENT_RATTLE = 20) it warns and records the rattle; at 0.3 m/s (15) it does not."""
+    from particula_mj.sim.settle import VIOLENT_RATTLE
+
+    assert 0.3 < VIOLENT_RATTLE * 0.02 < 0.5
+    plan = scripted_plan(1)
+    with pytest.warns(UserWarning, match="world 0: layer .*0.5 m/s in place"):
+        res = mproto.run_protocol(ScriptedStepper(plan, jitter_or_slide, [0.5]), plan)
+    assert res.phase[0] == mproto.DONE and res.worlds[0]["rattles"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = mproto.run_protocol(ScriptedStepper(plan, jitter_or_slide, [0.3]), plan)
+    assert res.phase[0] == mproto.DONE and "rattles" not in res.worlds[0]

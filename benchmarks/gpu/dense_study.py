@@ -69,7 +69,7 @@ FIELDS = ("kind", "amplitude", "grains", "world", "seed", "library_seed", "batch
           "max_hull_vertices", "status", "porosity_bulk", "porosity_interior", "coordination", "max_pen_over_d",
           "unsupported", "sim_time_done", "shake_time", "shake_reason", "final_max_speed", "final_mean_speed",
           "lid_force", "lid_target", "batch_wall_s", "batch_compile_s", "batch_steps", "phase_times", "quenched",
-          "failure")
+          "failure", "rattles")
 
 
 def paper_spec(kind: str, amplitude: float, n: int, *, preset: str, protocol: str = "dense", seed: int = 2019,
@@ -234,7 +234,8 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
                          "batch_wall_s": res.wall["run"], "batch_compile_s": compile_s, "batch_steps": res.steps,
                          "phase_times": ";".join(f"{e[0]} {e[1]:.2f}" for e in ev),
                          "quenched": ";".join(f"{q[0]} {q[2]:.2f}" for q in r.worlds[w].get("quenched", [])),
-                         "failure": r.worlds[w].get("failure", "")})
+                         "failure": r.worlds[w].get("failure", ""),
+                         "rattles": ";".join(f"{q[0]} {q[1]:.2f} {q[2]:.3g}" for q in r.worlds[w].get("rattles", []))})
         unit_rows.append(rows)
     log(f"  {info['name']} B={B} ({len(specs)} units): {info['done']}/{B} done, {res.steps} steps "
         f"({res.sim_time:.2f} s), run {res.wall['run']:.1f} s (first chunk {info['first_chunk_s']:.1f} s), "
@@ -301,6 +302,10 @@ def study(out: Path, args, pool, log, pending: Pending) -> None:
     rows = read_rows(path)
     if args.resume and Path(args.resume).is_file() and not rows:
         rows = read_rows(Path(args.resume))
+        other = {(r["grains"], r["preset"]) for r in rows} - {(str(args.grains), args.preset)}
+        if other:
+            raise SystemExit(f"--resume {args.resume}: has rows of (grains, preset) {sorted(other)}, "
+                             f"not this run's ({args.grains}, {args.preset!r})")
         if rows:
             append_rows(path, rows)
     done = {(r["kind"], float(r["amplitude"])) for r in rows}

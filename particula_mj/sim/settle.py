@@ -228,6 +228,19 @@ def _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, 
             return Settled(False, elapsed, vmax, vmean, quenched)
 
 
+def warn_if_violent_rattle(label: str, mean_speed: float, max_speed: float, settle_speed: float,
+                           stacklevel: int = 2) -> bool:
+    """Warn when a phase rested by its grains' mean speed while its fastest grain moved faster
+    than :data:`VIOLENT_RATTLE` settle speeds (all m/s); returns whether it warned."""
+    if max_speed <= VIOLENT_RATTLE * settle_speed:
+        return False
+    warnings.warn(f"{label}: at rest by the grains' mean speed ({mean_speed:.3g} m/s) while the fastest grain "
+                  f"moves at {max_speed:.3g} m/s in place ({max_speed / settle_speed:.0f}x the settle speed "
+                  f"{settle_speed:.3g} m/s): a contact the solver does not resolve; check the pack's deepest "
+                  f"contact, or use preset 'accurate' / a smaller solver.timestep", stacklevel=stacklevel)
+    return True
+
+
 def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str,
                    progress: Progress | None = None, on_tick=None, after_tick=None) -> dict:
     """:func:`settle` (quenched after ``solver.quench_after`` s), and a layer that does not
@@ -248,14 +261,11 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
             f"mean speed {out.mean_speed:.3g} m/s, settle speed {sim.opts.settle_speed:.3g} m/s"
             f"{damped}): raise solver.max_layer_time, or use preset 'accurate' / a smaller solver.timestep if grains "
             f"keep jittering")
-    if out.max_speed > VIOLENT_RATTLE * sim.opts.settle_speed:
-        warnings.warn(f"{label}: at rest by the grains' mean speed ({out.mean_speed:.3g} m/s) while the fastest grain "
-                      f"moves at {out.max_speed:.3g} m/s in place ({out.max_speed / sim.opts.settle_speed:.0f}x the "
-                      f"settle speed {sim.opts.settle_speed:.3g} m/s): a contact the solver does not resolve; check the "
-                      f"pack's deepest contact, or use preset 'accurate' / a smaller solver.timestep", stacklevel=2)
+    warn_if_violent_rattle(label, out.mean_speed, out.max_speed, sim.opts.settle_speed, stacklevel=3)
     return {"time": out.time, "max_speed": out.max_speed, "mean_speed": out.mean_speed,
             "kinetic_energy": sim.kinetic_energy(), "quenched_after": out.quenched_after}
 
 
-__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "QUENCHED_WINDOW_SECONDS", "VIOLENT_RATTLE", "Progress", "set_sleep",
+__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "QUENCHED_WINDOW_SECONDS", "VIOLENT_RATTLE", "warn_if_violent_rattle",
+           "Progress", "set_sleep",
            "tick_steps", "report", "Settled", "settle", "run_until_rest"]

@@ -13,10 +13,13 @@ time. :func:`finish_protocol_packs` turns the final poses into packs as the CPU 
 (contacts by a CPU ``mj_forward`` with the lid's force applied).
 
 **Rest.** A world is at rest after :data:`REST_CHUNKS` chunk ends at which its fastest grain,
-or else its fastest grain's mean speed over the chunk (net displacement / chunk time), is
-below :data:`FREEZE_SPEED_FACTOR` x the settle speed: the rule of :mod:`..rest`, which
-backend 'cpu' applies at each settle tick. The mean speed recognises a jammed frictionless
-pack whose grains jitter in place (solver noise, no net motion).
+or else its fastest grain's mean speed (net displacement / time) over the chunk, or over the
+last :data:`..settle.QUENCHED_WINDOW_SECONDS` once the phase is damped (below), is below
+:data:`FREEZE_SPEED_FACTOR` x the settle speed: the rule of :mod:`..rest`, which backend
+'cpu' applies at each settle tick. The mean speed recognises a jammed frictionless pack whose
+grains jitter in place (solver noise, no net motion). A rest by the mean speed while a grain
+moves faster than :data:`..settle.VIOLENT_RATTLE` settle speeds warns, and the world records
+it (``worlds[w]['rattles']``).
 
 **Quench.** As on the CPU (:func:`..settle.settle`), a rest phase (a bed's rest, the settling
 after shaking) that has not ended ``solver.quench_after`` s after it began damps its world's
@@ -44,7 +47,7 @@ from typing import Any
 import mujoco
 import numpy as np
 
-from ..rest import mean_speed, rest_speed
+from ..rest import MeanSpeedWindow, rest_speed
 from .backend import WarpBudget, check_mjx_compatible
 from .staging import WALL_CLEARANCE, GrainLayout, batch_key, grain_layout, stage_column
 from .stepper import NOT_YET, ChunkInputs, Controls, ProtocolStepper
@@ -157,7 +160,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
     """
     from ..compaction import LID_FORCE_TOLERANCE, LID_GAP, LID_HOLD, LID_RAMP, _plateau
     from ..monitor import interior_solid_fraction
-    from ..settle import SETTLE_CHECKS
+    from ..settle import QUENCHED_WINDOW_SECONDS, SETTLE_CHECKS, warn_if_violent_rattle
 
     spec = plan.specs[0]               # what every world shares: protocol, shaking, lid
     B = stepper.nworld
@@ -248,6 +251,12 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
         task[w] += 1
         begin(w, now, qpos)
 
+    def rested(w, now, qpos, label):
+        """World w's rest phase is over; warn if it ended by the mean speed with a violent rattle."""
+        if warn_if_violent_rattle(f"world {w}: {label}", speeds[w, 1], speeds[w, 0], settle_speed[w], stacklevel=4):
+            worlds[w].setdefault("rattles", []).append((label, now * dt, *speeds[w]))
+        next_task(w, now, qpos)
+
     def finish(w, now, qpos, how, message=None):
         phase[w] = how
         quench_from[w] = NOT_YET
@@ -258,20 +267,26 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             worlds[w]["failure"] = message
 
     peaks = {"peak_nacon": 0, "peak_nefc": 0, "chunks": 0}
-    last_pos = hold[:, lay.qposadr[:, None] + np.arange(3)].copy()
+    # each world's grains' mean speed (..rest): over the last chunk, over the last
+    # QUENCHED_WINDOW_SECONDS once its rest phase is damped (as backend 'cpu', ..settle)
+    chunk_s = stepper.chunk_steps * dt
+    grain_ids = np.arange(lay.n)
+    windows = [MeanSpeedWindow(chunk_s) for _ in range(B)]
     # the per-world arrays a checkpoint holds (updated in place while the batch runs)
     state = {"hold": hold, "release": release, "frozen": frozen, "phase": phase, "task": task, "t_phase": t_phase,
              "check_from": check_from, "calm": calm, "cur": cur, "lid_start": lid_start, "lid_force": lid_force,
-             "speeds": speeds, "last_pos": last_pos, "quench_from": quench_from}
+             "speeds": speeds, "quench_from": quench_from}
     if resume is None:
         for w in range(B):
             begin(w, 0, hold[w])
+            windows[w].update(grain_ids, hold[w, lay.qposadr[:, None] + np.arange(3)], 0.0)
         stepper.start(hold)
     else:
         if resume["state"]["hold"].shape != hold.shape:
             raise ValueError(f"resume: a checkpoint of {resume['state']['hold'].shape[0]} worlds for a plan of {B}")
-        for name, value in resume["state"].items():   # (a checkpoint from before the quench lacks it)
+        for name, value in resume["state"].items():
             state[name][...] = value
+        windows[:] = resume["windows"]
         worlds[:], history[:] = resume["worlds"], resume["history"]
         peaks.update(resume["peaks"])
         for sh_, st in zip(plan.shakers or [], resume["shaker_states"]):
@@ -308,11 +323,12 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
         now = stepper.step
         qpos = stats["qpos"]
         pos = qpos[:, lay.qposadr[:, None] + np.arange(3)]                       # (B, n, 3)
-        # the rest rule (..rest): the fastest grain now, or its mean speed over the chunk if lower
-        chunk_mean = mean_speed(last_pos, pos, stepper.chunk_steps * dt)
-        speed = rest_speed(stats["max_speed"], chunk_mean)
-        speeds[:] = np.stack([stats["max_speed"], chunk_mean], 1)
-        last_pos[...] = pos
+        # the rest rule (..rest): the fastest grain now, or its mean speed over the window if lower
+        for w in range(B):
+            windows[w].window = QUENCHED_WINDOW_SECONDS if quenched[w] else chunk_s
+        grain_mean = np.array([windows[w].update(grain_ids, pos[w], now * dt) for w in range(B)])
+        speed = rest_speed(stats["max_speed"], grain_mean)
+        speeds[:] = np.stack([stats["max_speed"], grain_mean], 1)
         for w in range(B):
             p = phase[w]
             if p in (DONE, FAILED):
@@ -322,7 +338,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
                 if now >= check_from[w]:
                     calm[w] = calm[w] + 1 if speed[w] < v_freeze[w] else 0
                     if calm[w] >= REST_CHUNKS:
-                        next_task(w, now, qpos[w])
+                        rested(w, now, qpos[w], f"layer '{plan.beds[tasks[task[w]][1]].name}'")
                         continue
                 if age > max_layer_time[w]:
                     finish(w, now, qpos[w], FAILED,
@@ -345,7 +361,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
                 calm[w] = calm[w] + 1 if speed[w] < v_freeze[w] else 0
                 if calm[w] >= REST_CHUNKS and age >= 0.1:
                     worlds[w]["shakes"][-1]["settle_time"] = age
-                    next_task(w, now, qpos[w])
+                    rested(w, now, qpos[w], "settling after shaking")
                 elif age > max_layer_time[w]:
                     finish(w, now, qpos[w], FAILED, f"settling after shaking: not at rest after {age:.2f} s simulated "
                            f"(fastest grain {speed[w]:.3g} m/s, freezing below {v_freeze[w]:.3g} m/s)")
@@ -369,7 +385,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
         if deadline is not None and time.time() >= deadline:
             stopped_by = "the wall-clock deadline"
             checkpoint = copy.deepcopy({"step": now, "device": stepper.snapshot(), "worlds": worlds, "history": history,
-                                        "peaks": peaks, "state": state,
+                                        "peaks": peaks, "state": state, "windows": windows,
                                         "shaker_states": [x.rng.bit_generator.state for x in plan.shakers or []]})
             break
     wall["run"] = time.perf_counter() - t_run
