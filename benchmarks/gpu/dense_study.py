@@ -171,8 +171,9 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     from particula_mj.sim.mjx.units import merge_plans
 
     t0 = time.perf_counter()
-    # large batches stage their worlds in the pool (ballistic columns: ~1 s a world of 2500 grains)
-    mapper = pool.map if pool is not None and nworld * len(specs) >= 32 else map
+    # worlds are staged in the pool (ballistic columns: ~2 s a world of 2500 grains on one core,
+    # 17 of the 30 s a batch of 8 took to plan here; the same columns, seed by seed, either way)
+    mapper = pool.map if pool is not None and nworld * len(specs) > 1 else map
     plans = [plan_protocol_batch(realization_specs(s, nworld), impl, map=mapper) for s in specs]
     plan = merge_plans(plans) if merge else plans[0]
     stepper = new_stepper(plan, impl)
