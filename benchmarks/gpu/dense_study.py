@@ -154,10 +154,15 @@ def run_batch(spec: S.PackSpec, nworld: int, impl: str, max_time: float, log=pri
 
 
 def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, pool=None, merge: bool = True,
-              deadline: float | None = None, resume: dict | None = None):
+              deadline: float | None = None, resume: dict | None = None, own_libraries: bool = False):
     """Plan the realizations of each spec (a *unit*: one shape/size setting), run them all as
     one batch and finish their packs. ``merge``: one MuJoCo Warp batch holding every unit's
     meshes (sim/mjx/units.py, stepped by MuJoCo Warp directly); else (one spec) through MJX.
+    ``own_libraries`` (with ``merge``): each realization is planned alone, so it has the grains
+    its own seed draws (as on backend 'cpu') instead of its unit's first realization's; the
+    realizations' interval then covers the shape draw too, at a plan per world. Sizes drawn per
+    world (log-normal) give each world its own timestep and fall-speed cap, which one batch
+    cannot hold: :func:`~particula_mj.sim.mjx.units.merge_plans` refuses them.
     ``deadline`` (time.time()): stop there and return the batch's checkpoint instead of packs;
     ``resume``: such a checkpoint.
 
@@ -174,7 +179,13 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     # worlds are staged in the pool (ballistic columns: ~2 s a world of 2500 grains on one core,
     # 17 of the 30 s a batch of 8 took to plan here; the same columns, seed by seed, either way)
     mapper = pool.map if pool is not None and nworld * len(specs) > 1 else map
-    plans = [plan_protocol_batch(realization_specs(s, nworld), impl, map=mapper) for s in specs]
+    groups = [realization_specs(s, nworld) for s in specs]
+    if own_libraries and not merge:
+        raise ValueError("own_libraries needs a merged batch (impl 'warp')")
+    if own_libraries:
+        plans = [plan_protocol_batch([r], impl) for g in groups for r in g]
+    else:
+        plans = [plan_protocol_batch(g, impl, map=mapper) for g in groups]
     plan = merge_plans(plans) if merge else plans[0]
     stepper = new_stepper(plan, impl)
     chunk_wall = []
@@ -213,30 +224,36 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
             "checkpoint kept")
         return None, None, dict(info, phases=[PHASES[p] for p in res.phase]), res.qpos, res.checkpoint
     parts = plan.unit_results(res) if merge else [(plan, res)]
-    packs = [finish_protocol_packs(p, r, {"mjx": {"impl": impl, "steps": res.steps, "merged_units": len(specs)}},
-                                   strict=False) for p, r in parts]
+    plan_packs = [finish_protocol_packs(p, r, {"mjx": {"impl": impl, "steps": res.steps, "merged_units": len(plans)}},
+                                        strict=False) for p, r in parts]
     info["finish_s"] = time.perf_counter() - t1
+    # each spec's worlds as (plan, result, index in that plan, pack), one plan or one a world
+    per_plan = len(parts) // len(specs)
+    unit_worlds = [[(*parts[k], j, plan_packs[k][j]) for k in range(u * per_plan, (u + 1) * per_plan)
+                    for j in range(len(parts[k][0].specs))] for u in range(len(specs))]
+    packs = [[e[3] for e in entries] for entries in unit_worlds]
     unit_rows = []
-    for (p, r), spec in zip(parts, specs):
+    for entries, spec in zip(unit_worlds, specs):
         shape = spec.layers[0].groups[0].shape
         rows = []
-        for w, s in enumerate(p.specs):
-            ev = r.worlds[w]["events"]
+        for w, (p, r, j, pack) in enumerate(entries):
+            world = r.worlds[j]
+            ev = world["events"]
             done_t = next((e[1] for e in ev if e[0] == "done"), math.nan)
-            shakes = r.worlds[w].get("shakes", [])
-            rows.append({"world": w, "seed": s.seed, "library_seed": p.library_seed, "batch": B,
+            shakes = world.get("shakes", [])
+            rows.append({"world": w, "seed": p.specs[j].seed, "library_seed": p.library_seed, "batch": B,
                          "preset": spec.solver.preset, "timestep": p.opts.timestep, "iterations": p.opts.iterations,
                          "max_hull_vertices": shape.max_hull_vertices, "grains": p.pop.n,
-                         "status": "ok" if packs[len(unit_rows)][w] is not None else r.worlds[w]["phase"],
+                         "status": "ok" if pack is not None else world["phase"],
                          "sim_time_done": done_t, "shake_time": shakes[-1]["time"] if shakes else math.nan,
                          "shake_reason": shakes[-1]["reason"] if shakes else "",
                          "final_max_speed": ev[-1][2] if ev else math.nan,
                          "final_mean_speed": ev[-1][3] if ev else math.nan,
                          "batch_wall_s": res.wall["run"], "batch_compile_s": compile_s, "batch_steps": res.steps,
                          "phase_times": ";".join(f"{e[0]} {e[1]:.2f}" for e in ev),
-                         "quenched": ";".join(f"{q[0]} {q[2]:.2f}" for q in r.worlds[w].get("quenched", [])),
-                         "failure": r.worlds[w].get("failure", ""),
-                         "rattles": ";".join(f"{q[0]} {q[1]:.2f} {q[2]:.3g}" for q in r.worlds[w].get("rattles", []))})
+                         "quenched": ";".join(f"{q[0]} {q[2]:.2f}" for q in world.get("quenched", [])),
+                         "failure": world.get("failure", ""),
+                         "rattles": ";".join(f"{q[0]} {q[1]:.2f} {q[2]:.3g}" for q in world.get("rattles", []))})
         unit_rows.append(rows)
     log(f"  {info['name']} B={B} ({len(specs)} units): {info['done']}/{B} done, {res.steps} steps "
         f"({res.sim_time:.2f} s), run {res.wall['run']:.1f} s (first chunk {info['first_chunk_s']:.1f} s), "
@@ -319,14 +336,15 @@ def study(out: Path, args, pool, log, pending: Pending) -> None:
                 log(f"  skip {kind} {amps}: {left:.0f} s left (run again to resume)")
                 continue
             specs = [paper_spec(kind, a, args.grains, preset=args.preset) for a in amps]
-            ckpt = out / f"checkpoint_{kind}_{'_'.join(f'{a:g}' for a in amps)}_{args.realizations}_{args.preset}.pkl"
+            ckpt = out / (f"checkpoint_{kind}_{'_'.join(f'{a:g}' for a in amps)}_{args.realizations}_{args.preset}"
+                          f"{'_own' if args.own_libraries else ''}.pkl")
             resume = pickle.loads(ckpt.read_bytes()) if ckpt.is_file() else None
             if resume is not None:
                 log(f"  {kind} {amps}: resuming from {resume['step']} steps")
             try:
                 unit_rows, packs, info, qpos, checkpoint = run_units(
                     specs, args.realizations, args.impl, args.max_time, log, pool, merge=args.impl == "warp",
-                    deadline=args.deadline - args.finish_reserve_s, resume=resume)
+                    deadline=args.deadline - args.finish_reserve_s, resume=resume, own_libraries=args.own_libraries)
             except Exception as e:  # noqa: BLE001 - one batch's failure is reported, the sweep goes on
                 log(f"  {kind} {amps}: {type(e).__name__}: {e}")
                 with open(out / "study_batches.jsonl", "a") as f:
@@ -552,6 +570,8 @@ def main(argv=None) -> None:
     ap.add_argument("--resume", default=None, help="a study.csv of an earlier run")
     ap.add_argument("--budget-s", type=float, default=500.0, help="wall seconds for the whole script")
     ap.add_argument("--units-per-batch", type=int, default=8, help="study units (amplitudes) merged into one batch")
+    ap.add_argument("--own-libraries", action="store_true",
+                    help="each realization with the grains its own seed draws (a plan a world), not its unit's first")
     ap.add_argument("--min-batch-s", type=float, default=120.0, help="start a study batch only with this much time left")
     ap.add_argument("--finish-reserve-s", type=float, default=60.0, help="wall s kept for packs and summaries")
     ap.add_argument("--grains", type=int, default=2500)
