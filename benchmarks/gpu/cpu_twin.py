@@ -35,6 +35,9 @@ def main(argv=None) -> None:
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--quench-after", type=float, default=None,
                     help="solver.quench_after, simulated s (default: the spec's, which the GPU side uses)")
+    ap.add_argument("--shake-seconds", type=float, default=None,
+                    help="shake exactly this many simulated s (shaking.duration, with a plateau window of half "
+                         "of it, so the plateau rule cannot stop it sooner); default: the spec's plateau rule")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
 
@@ -45,6 +48,9 @@ def main(argv=None) -> None:
     spec = S.replace(spec, solver=S.replace(spec.solver, threads=1))
     if args.quench_after is not None:
         spec = S.replace(spec, solver=S.replace(spec.solver, quench_after=args.quench_after))
+    if args.shake_seconds is not None:
+        spec = S.replace(spec, shaking=S.replace(spec.shaking, duration=args.shake_seconds,
+                                                 plateau_window=args.shake_seconds / 2))
     done = set()
     if args.out.is_file():
         done = {json.loads(line)["seed"] for line in args.out.read_text().splitlines() if line.strip()}
@@ -52,7 +58,7 @@ def main(argv=None) -> None:
     with ProcessPoolExecutor(args.jobs) as pool:
         for row in pool.map(cpu_pack, todo):
             row.update(kind=args.kind, amplitude=args.amplitude, grains=args.grains, preset=args.preset,
-                       quench_after=spec.solver.quench_after,
+                       quench_after=spec.solver.quench_after, shake_seconds=args.shake_seconds,
                        load=os.getloadavg()[0], time=time.strftime("%Y-%m-%d %H:%M"))
             with open(args.out, "a") as f:
                 f.write(json.dumps(row, default=float) + "\n")
