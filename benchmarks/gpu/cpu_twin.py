@@ -44,13 +44,18 @@ def main(argv=None) -> None:
     from particula_mj import spec as S
     from particula_mj.sim.batch import realization_specs
 
-    spec = paper_spec(args.kind, args.amplitude, args.grains, preset=args.preset)
-    spec = S.replace(spec, solver=S.replace(spec.solver, threads=1))
-    if args.quench_after is not None:
-        spec = S.replace(spec, solver=S.replace(spec.solver, quench_after=args.quench_after))
-    if args.shake_seconds is not None:
-        spec = S.replace(spec, shaking=S.replace(spec.shaking, duration=args.shake_seconds,
-                                                 plateau_window=args.shake_seconds / 2))
+    from particula_mj.errors import SpecError
+
+    try:
+        spec = paper_spec(args.kind, args.amplitude, args.grains, preset=args.preset)
+        spec = S.replace(spec, solver=S.replace(spec.solver, threads=1))
+        if args.quench_after is not None:
+            spec = S.replace(spec, solver=S.replace(spec.solver, quench_after=args.quench_after))
+        if args.shake_seconds is not None:
+            spec = S.replace(spec, shaking=S.replace(spec.shaking, duration=args.shake_seconds,
+                                                     plateau_window=args.shake_seconds / 2))
+    except SpecError as e:                      # a bad option value: one line, exit 2
+        ap.exit(2, f"cpu_twin: {e}\n")
     done = set()
     if args.out.is_file():
         done = {json.loads(line)["seed"] for line in args.out.read_text().splitlines() if line.strip()}

@@ -179,9 +179,9 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     # worlds are staged in the pool (ballistic columns: ~2 s a world of 2500 grains on one core,
     # 17 of the 30 s a batch of 8 took to plan here; the same columns, seed by seed, either way)
     mapper = pool.map if pool is not None and nworld * len(specs) > 1 else map
-    groups = [realization_specs(s, nworld) for s in specs]
     if own_libraries and not merge:
         raise ValueError("own_libraries needs a merged batch (impl 'warp')")
+    groups = [realization_specs(s, nworld) for s in specs]
     if own_libraries:
         plans = [plan_protocol_batch([r], impl) for g in groups for r in g]
     else:
@@ -588,6 +588,8 @@ def main(argv=None) -> None:
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args(argv)
     args.impl = args.impl or default_impl()
+    if args.own_libraries and args.impl != "warp":
+        ap.error(f"--own-libraries needs --impl warp (a merged batch), not {args.impl!r}")
     if args.quick:
         args.grains, args.realizations, args.check_grains, args.check_realizations = 30, 2, 30, 2
         args.amplitudes, args.workers = args.amplitudes[:2], 2
