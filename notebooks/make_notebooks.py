@@ -404,10 +404,13 @@ batch; docs/mjx.md). Its results are committed as `benchmarks/gpu/results/study.
 a realization: interior porosity with a 2-diameter band, bulk porosity, coordination,
 deepest contact, simulated time, status); this section only reads and plots them, once they
 are there (benchmarks/RESULTS.md, "The headline study on one GPU", says how they are made and
-what has been run). Run so far (one H200, 2026-12-21): monodisperse grains at amplitudes 0, 0.2,
-0.4, 0.6 and 1.0, 8 realizations each, 39 of the 40 at rest within the 9 s cap; the log-normal
-kind and amplitudes 0.1, 0.3 and 0.8 are not run yet. The sections below run the sweep itself
-on this machine's CPU."""),
+what has been run). Run so far (one H200 each time, 2026-12-21): amplitudes 0, 0.2, 0.4 and
+1.0 of both kinds and 0.6 of the monodisperse one, 8 realizations each; 71 of the 72 packs at
+rest (monodisperse within a 9 s cap, log-normal within 10 s). Every world of a batch has the
+grains (shapes and, for the log-normal kind, sizes) of the batch's first seed, so the intervals
+leave out the draw of the grain population (docs/validation.md). Amplitudes 0.1, 0.3 and 0.8,
+and 0.6 of the log-normal kind, are not run yet. The sections below run the sweep itself on
+this machine's CPU."""),
     ("code", """\
 import csv
 
