@@ -21,7 +21,7 @@ from dense_study import paper_spec  # noqa: E402
 from particula_mj.sim.batch import realization_specs  # noqa: E402
 from particula_mj.sim.mjx.protocol import new_stepper, plan_protocol_batch, run_protocol  # noqa: E402
 from particula_mj.sim.mjx.staging import grain_layout  # noqa: E402
-from particula_mj.sim.mjx.units import PREFIX, merge_plans, mesh_map  # noqa: E402
+from particula_mj.sim.mjx.units import PREFIX, merge_plans, mesh_map, shared_timestep  # noqa: E402
 
 needs_warp = pytest.mark.skipif(importlib.util.find_spec("warp") is None,
                                 reason="needs warp-lang (MuJoCo Warp's CPU kernels)")
@@ -68,6 +68,28 @@ def test_units_that_cannot_share_a_batch_are_refused(plans):
         new_stepper(merge_plans(plans), "jax")
 
 
+@pytest.fixture(scope="module")
+def own_lognormal():
+    """Two log-normal realizations, each planned alone (its own drawn sizes), one timestep."""
+    specs = realization_specs(paper_spec("lognormal", 0.2, N, preset="fast"), 2)
+    return specs, [plan_protocol_batch([s], "jax") for s in shared_timestep(specs)]
+
+
+def test_worlds_with_their_own_sizes_share_one_timestep_and_keep_their_own_fall_speed_cap(own_lognormal):
+    specs, plans = own_lognormal
+    with pytest.raises(ValueError, match="timestep"):     # each draw's smallest grain sets its preset dt
+        merge_plans([plan_protocol_batch([s], "jax") for s in specs])
+    own_dt = [plan_protocol_batch([s], "jax").opts.timestep for s in specs]
+    assert own_dt[0] != own_dt[1]
+    assert [p.opts.timestep for p in plans] == [min(own_dt)] * 2
+    assert [p.specs[0].seed for p in plans] == [s.seed for s in specs]
+    merged = merge_plans(plans)
+    assert plans[0].vcap != plans[1].vcap                  # drop heights are in each draw's mean diameter
+    np.testing.assert_array_equal(merged.vcap, [p.vcap for p in plans])
+    mono = realization_specs(paper_spec("monodisperse", 0.2, N, preset="fast"), 2)
+    assert shared_timestep(mono) == list(mono)            # equal sizes: nothing to change
+
+
 @needs_warp
 def test_a_merged_world_follows_its_own_units_trajectory(plans):
     """Bit-identical on MuJoCo Warp's CPU kernels: merged batch vs each unit alone vs MJX."""
@@ -87,6 +109,23 @@ def test_a_merged_world_follows_its_own_units_trajectory(plans):
     assert units_differ > 1e-3                             # so the comparison can fail
     mjx = run_protocol(new_stepper(plans[0], "warp"), plans[0], max_time=T).qpos
     np.testing.assert_array_equal(mjx[:, cols], alone[0][:, cols])
+
+
+@needs_warp
+def test_a_world_with_its_own_sizes_follows_its_own_batch(own_lognormal):
+    """Bit-identical on MuJoCo Warp's CPU kernels: a log-normal world in a batch of worlds
+    with other sizes, containers and fall-speed caps follows its own one-world batch."""
+    T = 0.2
+    _, plans = own_lognormal
+    merged = merge_plans(plans)
+    res = run_protocol(new_stepper(merged, "warp"), merged, max_time=T)
+    alone = []
+    for p in plans:
+        one = merge_plans([p])
+        alone.append(run_protocol(new_stepper(one, "warp"), one, max_time=T).qpos)
+    cols = grain_layout(merged.mjx_model).qposadr[:, None] + np.arange(7)
+    assert np.abs(res.qpos[:, cols] - merged.staged_qpos[:, cols]).max() > 0.01   # the grains did fall
+    np.testing.assert_array_equal(res.qpos[:, cols], np.concatenate(alone)[:, cols])
 
 
 @needs_warp

@@ -160,9 +160,10 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     meshes (sim/mjx/units.py, stepped by MuJoCo Warp directly); else (one spec) through MJX.
     ``own_libraries`` (with ``merge``): each realization is planned alone, so it has the grains
     its own seed draws (as on backend 'cpu') instead of its unit's first realization's; the
-    realizations' interval then covers the shape draw too, at a plan per world. Sizes drawn per
-    world (log-normal) give each world its own timestep and fall-speed cap, which one batch
-    cannot hold: :func:`~particula_mj.sim.mjx.units.merge_plans` refuses them.
+    realizations' interval then covers the shape draw too, at a plan per world. Where each
+    world draws its own sizes (log-normal), every world is given the smallest of their preset
+    timesteps (:func:`~particula_mj.sim.mjx.units.shared_timestep`: one batch has one) and
+    keeps its own fall-speed cap and container.
     ``deadline`` (time.time()): stop there and return the batch's checkpoint instead of packs;
     ``resume``: such a checkpoint.
 
@@ -173,7 +174,7 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     from particula_mj.sim.batch import realization_specs
     from particula_mj.sim.mjx.protocol import PHASE_NAMES as PHASES
     from particula_mj.sim.mjx.protocol import finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol
-    from particula_mj.sim.mjx.units import merge_plans
+    from particula_mj.sim.mjx.units import merge_plans, shared_timestep
 
     t0 = time.perf_counter()
     # worlds are staged in the pool (ballistic columns: ~2 s a world of 2500 grains on one core,
@@ -183,7 +184,7 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
         raise ValueError("own_libraries needs a merged batch (impl 'warp')")
     groups = [realization_specs(s, nworld) for s in specs]
     if own_libraries:
-        plans = [plan_protocol_batch([r], impl) for g in groups for r in g]
+        plans = [plan_protocol_batch([r], impl) for r in shared_timestep([r for g in groups for r in g])]
     else:
         plans = [plan_protocol_batch(g, impl, map=mapper) for g in groups]
     plan = merge_plans(plans) if merge else plans[0]

@@ -31,6 +31,13 @@ from .cpu import CEMENTED, REMOVED, Simulation
 from .settled_model import settled_model_xml
 
 
+def solver_options(spec: PackSpec, pop: Population) -> SolverOptions:
+    """The spec's solver settings filled from its preset for this population: its smallest
+    grain, and a lid's pressure (which shortens the timestep) where the spec uses a lid."""
+    return resolve_solver(spec.solver, float(pop.diameter.min()), spec.gravity,
+                          pressure=spec.lid.pressure if spec.uses_lid else 0.0, density=float(pop.density.min()))
+
+
 def new_pack_scene(spec: PackSpec, pop: Population):
     """The solver options and the empty scene (container, lid, shaker; no grains yet) that
     :func:`~.protocol.build_pack` pours ``pop`` into: a lid and a shaker only where the spec
@@ -40,8 +47,7 @@ def new_pack_scene(spec: PackSpec, pop: Population):
     Returns:
         (SolverOptions, SceneLayout, MjSpec, Shaker or None).
     """
-    opts = resolve_solver(spec.solver, float(pop.diameter.min()), spec.gravity,
-                          pressure=spec.lid.pressure if spec.uses_lid else 0.0, density=float(pop.density.min()))
+    opts = solver_options(spec, pop)
     layout = builder.scene_layout(pop, opts.drop_height, spec.uses_lid)
     mjs = builder.new_scene(pop, opts, spec.gravity, spec.shaking if spec.uses_shaker else None,
                             spec.lid if spec.uses_lid else None, layout)

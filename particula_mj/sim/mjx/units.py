@@ -8,7 +8,8 @@ worlds that leaves the GPU half idle. MuJoCo Warp reads many model fields per wo
 (``field[world % field.shape[0]]``), the mesh a geom uses (``geom_dataid``) included. So:
 
 1. :func:`merge_plans` takes the units' :class:`~.protocol.ProtocolPlan` s (the same spec but
-   for the grains' shape or size settings; equal timestep, fall-speed cap and lid force) and
+   for the grains' shape or size settings; equal timestep and lid force; each world keeps its
+   unit's fall-speed cap) and
    builds one host model whose mesh assets are every unit's meshes (unit 0's scene plus the
    other units' meshes under the prefix ``u<k>/``; MuJoCo compiles the same vertices the same
    way, so a mesh's frame is the one its own unit's model gives it).
@@ -58,7 +59,7 @@ class MergedPlan:
         specs: (B) the worlds' specs, unit after unit.
         mjx_model: host model holding every unit's meshes (unit 0's bodies and options).
         staged_qpos: (B, nq). beds: merged :class:`~.protocol.Bed` s (per-world offsets).
-        vcap: fall-speed cap, m/s (equal in every unit). shakers: per world, or None.
+        vcap: (B,) fall-speed cap of each world (its unit's), m/s. shakers: per world, or None.
         column_top: the highest unit column's top, m.
     """
 
@@ -68,7 +69,7 @@ class MergedPlan:
     mjx_model: mujoco.MjModel
     staged_qpos: np.ndarray
     beds: list
-    vcap: float
+    vcap: np.ndarray
     shakers: list | None
     column_top: float
 
@@ -127,13 +128,34 @@ def _same_except_grains(a, b) -> bool:
     return strip(a) == strip(b)
 
 
+def shared_timestep(specs: list) -> list:
+    """The specs with one solver timestep, the smallest their presets give, so that worlds
+    which draw their own sizes (each world's smallest grain sets its preset timestep) can share
+    a batch: a spec's timestep is made explicit (its solver's other settings follow it as they
+    would its preset's); specs that already agree, or that set one, are returned as they are.
+
+    Args:
+        specs: the worlds' specs (e.g. ``realization_specs`` of a log-normal pack).
+    """
+    from ...plan.population import plan_population
+    from ..assemble import solver_options
+
+    if all(s.solver.timestep is not None for s in specs):
+        return list(specs)
+    dts = [solver_options(s, plan_population(s)).timestep for s in specs]
+    dt = min(dts)
+    if all(d == dt for d in dts):
+        return list(specs)
+    return [replace(s, solver=replace(s.solver, timestep=dt)) for s in specs]
+
+
 def merge_plans(plans: list[ProtocolPlan]) -> MergedPlan:
     """One batch of every world of ``plans`` (unit after unit).
 
     Raises:
         ValueError: units whose specs differ by more than the grains' shape/size settings, whose
-            models differ in structure, or whose timestep, fall-speed cap or lid force differ
-            (they are one program's constants), or a plan without its MjSpec.
+            models differ in structure, or whose timestep or lid force differ (they are one
+            program's constants), or a plan without its MjSpec.
     """
     if not plans:
         raise ValueError("merge_plans needs at least one unit plan")
@@ -144,11 +166,10 @@ def merge_plans(plans: list[ProtocolPlan]) -> MergedPlan:
         if not _same_except_grains(first.specs[0], p.specs[0]):
             raise ValueError(f"unit {k}: its spec differs from unit 0's by more than the grains' shape and size "
                              "(protocol, container, shaking, lid, counts and materials must be equal)")
-        for what, a, b in (("timestep", first.mjx_model.opt.timestep, p.mjx_model.opt.timestep),
-                           ("fall-speed cap", first.vcap, p.vcap)):
-            if not np.isclose(a, b, rtol=1e-9, atol=0.0):
-                raise ValueError(f"unit {k}: {what} {b:.6g} differs from unit 0's {a:.6g}; one batch has one "
-                                 f"{what} (merge units of one size distribution, or set solver.timestep)")
+        a, b = first.mjx_model.opt.timestep, p.mjx_model.opt.timestep
+        if not np.isclose(a, b, rtol=1e-9, atol=0.0):
+            raise ValueError(f"unit {k}: timestep {b:.6g} differs from unit 0's {a:.6g}; one batch has one "
+                             "timestep (set solver.timestep, e.g. with shared_timestep)")
         for name in ("nq", "nv", "nbody", "ngeom", "nu", "na", "njnt"):
             if getattr(p.mjx_model, name) != getattr(first.mjx_model, name):
                 raise ValueError(f"unit {k}: model {name} = {getattr(p.mjx_model, name)} differs from unit 0's "
@@ -176,7 +197,8 @@ def merge_plans(plans: list[ProtocolPlan]) -> MergedPlan:
                             fall_steps=max(x.fall_steps for x in parts)))
     shakers = None if first.shakers is None else [s for p in plans for s in p.shakers]
     return MergedPlan(list(plans), unit_of, [s for p in plans for s in p.specs], model,
-                      np.concatenate([p.staged_qpos for p in plans]), beds, float(first.vcap), shakers,
+                      np.concatenate([p.staged_qpos for p in plans]), beds,
+                      np.concatenate([np.full(p.nworld, float(p.vcap)) for p in plans]), shakers,
                       max(p.column_top for p in plans))
 
 
