@@ -90,33 +90,9 @@ def test_worlds_with_their_own_sizes_share_one_timestep_and_keep_their_own_fall_
     assert shared_timestep(mono) == list(mono)            # equal sizes: nothing to change
 
 
-@needs_warp
-def test_a_merged_world_follows_its_own_units_trajectory(plans):
-    """Bit-identical on MuJoCo Warp's CPU kernels: merged batch vs each unit alone vs MJX."""
-    T = 0.2
-    merged = merge_plans(plans)
-    res = run_protocol(new_stepper(merged, "warp"), merged, max_time=T)
-    alone = []
-    for p in plans:
-        one = merge_plans([p])
-        alone.append(run_protocol(new_stepper(one, "warp"), one, max_time=T).qpos)
-    lay = grain_layout(merged.mjx_model)
-    cols = lay.qposadr[:, None] + np.arange(7)
-    moved = np.abs(res.qpos[:, cols] - merged.staged_qpos[:, cols]).max()
-    assert moved > 0.01                                    # the grains did fall
-    np.testing.assert_array_equal(res.qpos[:, cols], np.concatenate(alone)[:, cols])
-    units_differ = np.abs(alone[0][:, cols] - alone[1][:, cols]).max()
-    assert units_differ > 1e-3                             # so the comparison can fail
-    mjx = run_protocol(new_stepper(plans[0], "warp"), plans[0], max_time=T).qpos
-    np.testing.assert_array_equal(mjx[:, cols], alone[0][:, cols])
-
-
-@needs_warp
-def test_a_world_with_its_own_sizes_follows_its_own_batch(own_lognormal):
-    """Bit-identical on MuJoCo Warp's CPU kernels: a log-normal world in a batch of worlds
-    with other sizes, containers and fall-speed caps follows its own one-world batch."""
-    T = 0.2
-    _, plans = own_lognormal
+def merged_and_alone(plans, T):
+    """Grain poses (B, n, 7) after ``T`` s of the merged batch of ``plans`` and of each plan
+    alone (concatenated), on the direct MuJoCo Warp stepper, after checking that grains fell."""
     merged = merge_plans(plans)
     res = run_protocol(new_stepper(merged, "warp"), merged, max_time=T)
     alone = []
@@ -125,7 +101,28 @@ def test_a_world_with_its_own_sizes_follows_its_own_batch(own_lognormal):
         alone.append(run_protocol(new_stepper(one, "warp"), one, max_time=T).qpos)
     cols = grain_layout(merged.mjx_model).qposadr[:, None] + np.arange(7)
     assert np.abs(res.qpos[:, cols] - merged.staged_qpos[:, cols]).max() > 0.01   # the grains did fall
-    np.testing.assert_array_equal(res.qpos[:, cols], np.concatenate(alone)[:, cols])
+    return res.qpos[:, cols], np.concatenate(alone)[:, cols], cols
+
+
+@needs_warp
+def test_a_merged_world_follows_its_own_units_trajectory(plans):
+    """Bit-identical on MuJoCo Warp's CPU kernels: merged batch vs each unit alone vs MJX."""
+    T = 0.2
+    together, alone, cols = merged_and_alone(plans, T)
+    np.testing.assert_array_equal(together, alone)
+    alone = np.split(alone, len(plans))
+    units_differ = np.abs(alone[0] - alone[1]).max()
+    assert units_differ > 1e-3                             # so the comparison can fail
+    mjx = run_protocol(new_stepper(plans[0], "warp"), plans[0], max_time=T).qpos
+    np.testing.assert_array_equal(mjx[:, cols], alone[0])
+
+
+@needs_warp
+def test_a_world_with_its_own_sizes_follows_its_own_batch(own_lognormal):
+    """Bit-identical on MuJoCo Warp's CPU kernels: a log-normal world in a batch of worlds
+    with other sizes, containers and fall-speed caps follows its own one-world batch."""
+    together, alone, _ = merged_and_alone(own_lognormal[1], 0.2)
+    np.testing.assert_array_equal(together, alone)
 
 
 @needs_warp
