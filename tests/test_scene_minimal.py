@@ -227,3 +227,31 @@ def test_settled_grains_fall_asleep():
         sim.step(5)
     assert sim.data.ntree_awake == 0
     assert np.abs(sim.data.qvel).max() == 0.0  # asleep: exactly still
+
+
+def test_gaps_and_support_of_grains_without_contact():
+    """Three spheres placed clear of everything: ``Simulation.gaps`` is the exact distance to
+    the nearest geom (floor or sphere; tolerance 1e-9 m), and ``check_pack`` counts as
+    unsupported only the one farther than SUPPORT_GAP diameters from anything."""
+    from particula_mj.sim.assemble import SUPPORT_GAP, assemble_pack, check_pack, provenance
+
+    spec = spec_of(n=3, container=S.Container(**SMALL_BOX))
+    mjs, pop, opts, layout = scene(spec)
+    sim = Simulation.all_released(pop, opts, mjs, layout)
+    r = float(pop.radius[0])
+    assert np.allclose(pop.radius, r)
+    tiny = 0.2 * SUPPORT_GAP * 2 * r          # inside the support gap
+    z = [r + tiny, r + 0.1 * r, r + tiny]      # grain 1 hovers 0.1 r (50 support gaps) up
+    x = [-0.01, 0.012, -0.01 + 2 * r + 2 * tiny]  # grain 2 beside grain 0, 2 tiny gaps away
+    for i in range(3):                         # the box's inside: |x|, |y| < 0.03 m, floor at z = 0
+        sim.data.qpos[sim._qidx[i]] = [x[i], 0.0, z[i], 1, 0, 0, 0]
+    mujoco.mj_forward(sim.model, sim.data)
+    assert sim.data.ncon == 0
+    g = sim.gaps(np.arange(3), cap=0.2 * r)
+    np.testing.assert_allclose(g, [tiny, 0.1 * r, tiny], atol=1e-9)
+    assert sim.gaps(np.array([1]), cap=0.05 * r)[0] == pytest.approx(0.05 * r)   # capped
+    pack = assemble_pack(spec, sim, provenance(spec, opts, "cpu"), None)
+    checked = check_pack(pack, pop.radius, sim.gaps)
+    assert checked["grains_without_contact"] == 3
+    assert checked["unsupported_grains"] == 1
+    assert check_pack(pack, pop.radius)["unsupported_grains"] == 3     # no gaps: every grain without contact

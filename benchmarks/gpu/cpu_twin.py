@@ -18,6 +18,7 @@ import os
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
+from functools import partial
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -38,7 +39,10 @@ def main(argv=None) -> None:
     ap.add_argument("--shake-seconds", type=float, default=None,
                     help="shake exactly this many simulated s (shaking.duration, with a plateau window of half "
                          "of it, so the plateau rule cannot stop it sooner); default: the spec's plateau rule")
+    ap.add_argument("--freeze-depth", type=float, default=None,
+                    help="solver.freeze_depth, mean diameters (0: no burial freezing in the pour, as in the GPU batch)")
     ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--save-dir", type=Path, default=None, help="also save each pack there (seed_<seed>.h5)")
     args = ap.parse_args(argv)
 
     from particula_mj import spec as S
@@ -51,6 +55,8 @@ def main(argv=None) -> None:
         spec = S.replace(spec, solver=S.replace(spec.solver, threads=1))
         if args.quench_after is not None:
             spec = S.replace(spec, solver=S.replace(spec.solver, quench_after=args.quench_after))
+        if args.freeze_depth is not None:
+            spec = S.replace(spec, solver=S.replace(spec.solver, freeze_depth=args.freeze_depth))
         if args.shake_seconds is not None:
             spec = S.replace(spec, shaking=S.replace(spec.shaking, duration=args.shake_seconds,
                                                      plateau_window=args.shake_seconds / 2))
@@ -61,9 +67,12 @@ def main(argv=None) -> None:
         done = {json.loads(line)["seed"] for line in args.out.read_text().splitlines() if line.strip()}
     todo = [s for s in realization_specs(spec, args.realizations) if s.seed not in done]
     with ProcessPoolExecutor(args.jobs) as pool:
-        for row in pool.map(cpu_pack, todo):
+        if args.save_dir is not None:
+            args.save_dir.mkdir(parents=True, exist_ok=True)
+        for row in pool.map(partial(cpu_pack, save_dir=args.save_dir), todo):
             row.update(kind=args.kind, amplitude=args.amplitude, grains=args.grains, preset=args.preset,
                        quench_after=spec.solver.quench_after, shake_seconds=args.shake_seconds,
+                       freeze_depth=spec.solver.freeze_depth,
                        load=os.getloadavg()[0], time=time.strftime("%Y-%m-%d %H:%M"))
             with open(args.out, "a") as f:
                 f.write(json.dumps(row, default=float) + "\n")

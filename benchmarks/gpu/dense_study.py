@@ -125,6 +125,7 @@ def summarize_pack(pack) -> dict:
     return {"porosity_bulk": s.porosity_bulk, "porosity_interior": s.porosity_interior,
             "coordination": s.coordination_mean, "max_pen_over_d": s.max_penetration_over_d,
             "unsupported": pack.provenance.get("unsupported_grains"),
+            "without_contact": pack.provenance.get("grains_without_contact"),
             "lid_force": pack.lid.force if pack.lid is not None else math.nan,
             "lid_target": pack.lid.target_force if pack.lid is not None else math.nan}
 
@@ -395,8 +396,9 @@ def study_table(rows: list[dict]) -> str:
 
 # --- the backend check ---------------------------------------------------------------------
 
-def cpu_pack(spec) -> dict:
-    """Build one pack on backend 'cpu' (worker) and summarise it."""
+def cpu_pack(spec, save_dir: Path | None = None) -> dict:
+    """Build one pack on backend 'cpu' (worker) and summarise it; with ``save_dir``, the pack
+    is also saved there as ``seed_<seed>.h5``."""
     from particula_mj.sim.protocol import build_pack
 
     t, c = time.perf_counter(), time.process_time()
@@ -405,6 +407,8 @@ def cpu_pack(spec) -> dict:
     except Exception as e:  # noqa: BLE001 - reported as a failed realization
         return {"seed": spec.seed, "status": type(e).__name__, "failure": str(e)[:300], "wall_s": time.perf_counter() - t,
                 "cpu_s": time.process_time() - c}
+    if save_dir is not None:
+        pack.save(Path(save_dir) / f"seed_{spec.seed}.h5")
     row = summarize_pack(pack)
     row.update(seed=spec.seed, status="ok", wall_s=time.perf_counter() - t, cpu_s=time.process_time() - c,
                sim_time=pack.provenance.get("simulated_time"))

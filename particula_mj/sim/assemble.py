@@ -107,8 +107,30 @@ def assemble_pack(spec: PackSpec, sim: Simulation, provenance: dict, lid: LidSta
         lid=lid, model_xml=settled_model_xml(sim), provenance=provenance)
 
 
-def check_pack(pack: Pack, radius: np.ndarray) -> dict:
+SUPPORT_GAP = 1e-3
+"""A grain without a contact whose gap to a neighbour, a wall or the lid is at most this
+fraction of its diameter is supported all the same: a grain resting on the floor or on
+another grain sits at an equilibrium overlap of ~1 um, and at the pack's final instant some
+small ones are a fraction of a micrometre clear of it (0.04-0.7 um on 2500 log-normal Perlin
+grains; the next steps bring them back into contact: benchmarks/RESULTS.md, "Grains touching
+nothing"). 1e-3 d is 10 um for a 1 cm grain, which a free fall closes in 1.4 ms."""
+
+
+def check_pack(pack: Pack, radius: np.ndarray, gaps=None) -> dict:
     """Final checks: every grain inside the container, and supported (touching something).
+
+    Args:
+        pack: the assembled pack (its ``contacts`` at the final state).
+        radius: (n,) bounding radius of each grain, m.
+        gaps: ``gaps(indices, cap) -> (k,)`` distances, m (:meth:`.cpu.Simulation.gaps` at the
+            final state): a grain without a contact is supported when its gap is at most
+            :data:`SUPPORT_GAP` of its diameter; None: every grain without a contact counts
+            as unsupported.
+
+    Returns:
+        'unsupported_grains' (moving grains with no contact and no support within the gap),
+        'grains_without_contact' (moving grains with no contact at the final instant),
+        'max_penetration' (deepest contact, m).
 
     Raises:
         RunFailed: a grain ended outside the container.
@@ -126,15 +148,21 @@ def check_pack(pack: Pack, radius: np.ndarray) -> dict:
     pairs = pack.contacts.pairs
     touched[pairs[pairs >= 0]] = True
     moving = pack.active & ~pack.cemented
+    alone = np.flatnonzero(moving & ~touched)
+    unsupported = len(alone)
+    if gaps is not None and len(alone):
+        cap = 2 * SUPPORT_GAP * float(pack.scale[alone].max())
+        unsupported = int((gaps(alone, cap) > SUPPORT_GAP * pack.scale[alone]).sum())
     pen = -pack.contacts.distance.min() if len(pack.contacts) else 0.0
-    return {"unsupported_grains": int((moving & ~touched).sum()), "max_penetration": float(max(pen, 0.0))}
+    return {"unsupported_grains": unsupported, "grains_without_contact": int(len(alone)),
+            "max_penetration": float(max(pen, 0.0))}
 
 
 def finish_pack(spec: PackSpec, sim: Simulation, prov: dict, lid: LidState | None = None) -> Pack:
     """:func:`assemble_pack` then :func:`check_pack`, whose figures join ``prov``."""
     pack = assemble_pack(spec, sim, prov, lid)
-    prov.update(check_pack(pack, sim.pop.radius))
+    prov.update(check_pack(pack, sim.pop.radius, sim.gaps))
     return pack
 
 
-__all__ = ["new_pack_scene", "provenance", "container_as_filled", "assemble_pack", "check_pack", "finish_pack"]
+__all__ = ["SUPPORT_GAP", "new_pack_scene", "provenance", "container_as_filled", "assemble_pack", "check_pack", "finish_pack"]

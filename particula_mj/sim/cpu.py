@@ -36,6 +36,29 @@ class StepTimer:
     steps: int = 0
 
 
+def body_gaps(m: mujoco.MjModel, d: mujoco.MjData, bodies: np.ndarray, cap: float) -> tuple[np.ndarray, np.ndarray]:
+    """Smallest distance from each body's geoms to any geom of another body, at ``d``'s poses.
+
+    ``mj_geomDistance`` on the pairs whose bounding spheres come within ``cap`` (planes: always).
+
+    Returns:
+        (k,) distances, m (``cap`` where nothing is within ``cap``; negative: overlap), and
+        (k,) the nearest geom's id (-1 where none is within ``cap``).
+    """
+    mujoco.mj_kinematics(m, d)
+    plane = m.geom_type == mujoco.mjtGeom.mjGEOM_PLANE
+    gap = np.full(len(bodies), float(cap))
+    nearest = np.full(len(bodies), -1)
+    for k, b in enumerate(bodies):
+        for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
+            reach = np.linalg.norm(d.geom_xpos - d.geom_xpos[g], axis=1) - m.geom_rbound - m.geom_rbound[g]
+            for h in np.flatnonzero(((reach < cap) | plane) & (m.geom_bodyid != b)):
+                dist = mujoco.mj_geomDistance(m, d, g, int(h), cap, None)
+                if dist < gap[k]:
+                    gap[k], nearest[k] = dist, h
+    return gap, nearest
+
+
 def _copy_state(m0: mujoco.MjModel, d0: mujoco.MjData, m1: mujoco.MjModel, d1: mujoco.MjData) -> None:
     """Copy time, the container's and lid's joint states and the actuators' controls and
     activations from one compiled scene to another, by name (grains: see
@@ -286,6 +309,11 @@ class Simulation:
     def live(self) -> np.ndarray:
         """Ids of released, moving (not cemented/frozen/removed) grains."""
         return np.flatnonzero(self.status == RELEASED)
+
+    def gaps(self, indices: np.ndarray, cap: float) -> np.ndarray:
+        """(k,) smallest distance from each grain to any geom of another body (the container,
+        the lid, other grains), m, at the current poses (:func:`body_gaps`)."""
+        return body_gaps(self.model, self.data, self.body[indices], cap)[0]
 
     def speeds(self, indices: np.ndarray) -> np.ndarray:
         """(k,) linear speeds, m/s."""

@@ -607,7 +607,7 @@ def finish_protocol_packs(plan: ProtocolPlan, result: ProtocolResult, provenance
                                library_seed=plan.library_seed, phases=result.worlds[w], **(provenance or {}))
         pack = assemble_pack(spec, sim, prov, lid)
         try:
-            prov.update(check_pack(pack, plan.pop.radius))
+            prov.update(check_pack(pack, plan.pop.radius, sim.gaps))
         except RuntimeError as e:
             if strict:
                 raise
