@@ -1,7 +1,7 @@
 """MuJoCo's thread pool (``solver.threads``) against one thread, on the same state (issue 16).
 
 N spheres (1 cm, friction 0.5, the 'balanced' preset, an auto-sized 1:1:1 box) are released
-at once on a lattice (spacing 1.5 d) above the floor, sleeping off, and stepped until they form a
+at once on a lattice (spacing 1.5 d, each grain shifted sideways by up to 0.15 d) above the floor, sleeping off, and stepped until they form a
 pile; from that snapshot
 the same ``--steps`` steps are timed with 1 thread and with ``--threads`` threads, alternately,
 ``--repeats`` times (each from a copy of the snapshot). Reports wall and CPU ms per step
@@ -42,6 +42,10 @@ def pile(n: int, warmup: float) -> Simulation:
     nx, ny = max(1, int(2 * hx / d)), max(1, int(2 * hy / d))
     k = np.arange(n)
     pos = np.column_stack([-hx + d / 2 + d * (k % nx), -hy + d / 2 + d * ((k // nx) % ny), d / 2 + d * (k // (nx * ny))])
+    # +-0.15 d of horizontal jitter (seeded): unperturbed, the lattice falls as straight columns,
+    # one contact a grain and one island a column, which is not a pile
+    jitter = np.random.default_rng(0).uniform(-0.1, 0.1, size=(n, 2)) * d
+    pos[:, :2] += jitter
     quat = np.tile([1.0, 0, 0, 0], (n, 1))
     sim.release(idx, pos, quat, np.zeros((n, 3)))
     sim.step(max(1, int(round(warmup / opts.timestep))))
@@ -66,7 +70,7 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=50)
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
-    print(f"{'N':>5} {'awake':>5} {'ncon':>6} | 1 thread: wall, CPU ms/step | {args.threads} threads: wall, CPU ms/step"
+    print(f"{'N':>5} {'awake':>5} {'ncon':>6} {'islands':>7} | 1 thread: wall, CPU ms/step | {args.threads} threads: wall, CPU ms/step"
           f" | speed-up (wall) | identical | load")
     for n in args.sizes:
         sim = pile(n, args.warmup)
@@ -81,7 +85,7 @@ def main() -> None:
         w1, c1 = np.median(res[1], axis=0)
         wn, cn = np.median(res[args.threads], axis=0)
         same = bool(np.array_equal(states[1], states[args.threads]))
-        print(f"{n:5d} {int(snap.ntree_awake):5d} {int(snap.ncon):6d} | {w1:8.2f} {c1:8.2f} | {wn:8.2f} {cn:8.2f} | "
+        print(f"{n:5d} {int(snap.ntree_awake):5d} {int(snap.ncon):6d} {int(snap.nisland):7d} | {w1:8.2f} {c1:8.2f} | {wn:8.2f} {cn:8.2f} | "
               f"{w1 / wn:5.2f}x | {same} | {os.getloadavg()[0]:.1f}", flush=True)
 
 
