@@ -15,19 +15,17 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
-from functools import partial
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent / "gpu"))
 
-from dense_study import ci95, paper_spec, summarize_pack  # noqa: E402
+from cpu_twin import build_pending, unit_arguments, unit_spec  # noqa: E402
+from dense_study import ci95, summarize_pack  # noqa: E402
 
 
 def before_and_after(spec, save_dir: Path | None = None) -> dict:
@@ -100,44 +98,23 @@ def _touching_nothing(pack, start: dict) -> dict:
 
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--kind", default="lognormal", choices=("monodisperse", "lognormal"))
-    ap.add_argument("--amplitude", type=float, default=1.0)
-    ap.add_argument("--grains", type=int, default=2500)
-    ap.add_argument("--realizations", type=int, default=2)
-    ap.add_argument("--preset", default="balanced")
-    ap.add_argument("--jobs", type=int, default=1)
-    ap.add_argument("--out", type=Path, required=True)
-    ap.add_argument("--save-dir", type=Path, default=None, help="also save each pack there (seed_<seed>.h5)")
+    unit_arguments(ap, amplitude=1.0, grains=2500, realizations=2, kind="lognormal")
     args = ap.parse_args(argv)
 
-    from particula_mj import spec as S
     from particula_mj.errors import SpecError
-    from particula_mj.sim.batch import realization_specs
 
     try:
-        spec = paper_spec(args.kind, args.amplitude, args.grains, preset=args.preset)
-        spec = S.replace(spec, solver=S.replace(spec.solver, threads=1))
+        spec = unit_spec(args)
     except SpecError as e:
         ap.exit(2, f"reopen_effect: {e}\n")
-    done = set()
-    if args.out.is_file():
-        done = {json.loads(line)["seed"] for line in args.out.read_text().splitlines() if line.strip()}
-    todo = [s for s in realization_specs(spec, args.realizations) if s.seed not in done]
-    with ProcessPoolExecutor(args.jobs) as pool:
-        if args.save_dir is not None:
-            args.save_dir.mkdir(parents=True, exist_ok=True)
-        for row in pool.map(partial(before_and_after, save_dir=args.save_dir), todo):
-            row.update(kind=args.kind, amplitude=args.amplitude, grains=args.grains, preset=args.preset,
-                       load=os.getloadavg()[0], time=time.strftime("%Y-%m-%d %H:%M"))
-            with open(args.out, "a") as f:
-                f.write(json.dumps(row, default=float) + "\n")
-            if row["status"] != "ok":
-                print(f"seed {row['seed']}: {row['status']} {row['failure']}", flush=True)
-                continue
-            b, a = row["before"], row["after"]
-            print(f"seed {row['seed']}: porosity {b['porosity_interior']:.4f} -> {a['porosity_interior']:.4f}, "
-                  f"unsupported {b['unsupported']} -> {a['unsupported']}, coordination {b['coordination']:.2f} -> "
-                  f"{a['coordination']:.2f}; replay {row['reopen']}; CPU {row['cpu_s']:.0f} s", flush=True)
+    for row in build_pending(args, spec, before_and_after):
+        if row["status"] != "ok":
+            print(f"seed {row['seed']}: {row['status']} {row['failure']}", flush=True)
+            continue
+        b, a = row["before"], row["after"]
+        print(f"seed {row['seed']}: porosity {b['porosity_interior']:.4f} -> {a['porosity_interior']:.4f}, "
+              f"unsupported {b['unsupported']} -> {a['unsupported']}, coordination {b['coordination']:.2f} -> "
+              f"{a['coordination']:.2f}; replay {row['reopen']}; CPU {row['cpu_s']:.0f} s", flush=True)
     rows = [json.loads(line) for line in args.out.read_text().splitlines() if line.strip()]
     ok = [r for r in rows if r["status"] == "ok"]
     for when in ("before", "after"):

@@ -26,14 +26,51 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from dense_study import ci95, cpu_pack, paper_spec  # noqa: E402
 
 
-def main(argv=None) -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--kind", default="monodisperse", choices=("monodisperse", "lognormal"))
-    ap.add_argument("--amplitude", type=float, default=0.3)
-    ap.add_argument("--grains", type=int, default=500)
-    ap.add_argument("--realizations", type=int, default=16)
+def unit_arguments(ap: argparse.ArgumentParser, amplitude: float = 0.3, grains: int = 500,
+                   realizations: int = 16, kind: str = "monodisperse") -> None:
+    """The options that name a study unit and its realizations, and where the rows go."""
+    ap.add_argument("--kind", default=kind, choices=("monodisperse", "lognormal"))
+    ap.add_argument("--amplitude", type=float, default=amplitude)
+    ap.add_argument("--grains", type=int, default=grains)
+    ap.add_argument("--realizations", type=int, default=realizations)
     ap.add_argument("--preset", default="balanced")
     ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--save-dir", type=Path, default=None, help="also save each pack there (seed_<seed>.h5)")
+
+
+def unit_spec(args):
+    """The study's spec for the unit the options name, one MuJoCo thread a pack."""
+    from particula_mj import spec as S
+
+    spec = paper_spec(args.kind, args.amplitude, args.grains, preset=args.preset)
+    return S.replace(spec, solver=S.replace(spec.solver, threads=1))
+
+
+def build_pending(args, spec, worker, **extra):
+    """Build the realizations not yet in ``args.out`` with ``worker(spec, save_dir=)`` (a pool
+    of ``args.jobs``), appending each row (with ``extra`` and the unit's names) as it comes;
+    yields the rows."""
+    from particula_mj.sim.batch import realization_specs
+
+    done = set()
+    if args.out.is_file():
+        done = {json.loads(line)["seed"] for line in args.out.read_text().splitlines() if line.strip()}
+    todo = [s for s in realization_specs(spec, args.realizations) if s.seed not in done]
+    if args.save_dir is not None:
+        args.save_dir.mkdir(parents=True, exist_ok=True)
+    with ProcessPoolExecutor(args.jobs) as pool:
+        for row in pool.map(partial(worker, save_dir=args.save_dir), todo):
+            row.update(kind=args.kind, amplitude=args.amplitude, grains=args.grains, preset=args.preset, **extra,
+                       load=os.getloadavg()[0], time=time.strftime("%Y-%m-%d %H:%M"))
+            with open(args.out, "a") as f:
+                f.write(json.dumps(row, default=float) + "\n")
+            yield row
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    unit_arguments(ap)
     ap.add_argument("--quench-after", type=float, default=None,
                     help="solver.quench_after, simulated s (default: the spec's, which the GPU side uses)")
     ap.add_argument("--shake-seconds", type=float, default=None,
@@ -41,18 +78,13 @@ def main(argv=None) -> None:
                          "of it, so the plateau rule cannot stop it sooner); default: the spec's plateau rule")
     ap.add_argument("--freeze-depth", type=float, default=None,
                     help="solver.freeze_depth, mean diameters (0: no burial freezing in the pour, as in the GPU batch)")
-    ap.add_argument("--out", type=Path, required=True)
-    ap.add_argument("--save-dir", type=Path, default=None, help="also save each pack there (seed_<seed>.h5)")
     args = ap.parse_args(argv)
 
     from particula_mj import spec as S
-    from particula_mj.sim.batch import realization_specs
-
     from particula_mj.errors import SpecError
 
     try:
-        spec = paper_spec(args.kind, args.amplitude, args.grains, preset=args.preset)
-        spec = S.replace(spec, solver=S.replace(spec.solver, threads=1))
+        spec = unit_spec(args)
         if args.quench_after is not None:
             spec = S.replace(spec, solver=S.replace(spec.solver, quench_after=args.quench_after))
         if args.freeze_depth is not None:
@@ -62,22 +94,10 @@ def main(argv=None) -> None:
                                                      plateau_window=args.shake_seconds / 2))
     except SpecError as e:                      # a bad option value: one line, exit 2
         ap.exit(2, f"cpu_twin: {e}\n")
-    done = set()
-    if args.out.is_file():
-        done = {json.loads(line)["seed"] for line in args.out.read_text().splitlines() if line.strip()}
-    todo = [s for s in realization_specs(spec, args.realizations) if s.seed not in done]
-    with ProcessPoolExecutor(args.jobs) as pool:
-        if args.save_dir is not None:
-            args.save_dir.mkdir(parents=True, exist_ok=True)
-        for row in pool.map(partial(cpu_pack, save_dir=args.save_dir), todo):
-            row.update(kind=args.kind, amplitude=args.amplitude, grains=args.grains, preset=args.preset,
-                       quench_after=spec.solver.quench_after, shake_seconds=args.shake_seconds,
-                       freeze_depth=spec.solver.freeze_depth,
-                       load=os.getloadavg()[0], time=time.strftime("%Y-%m-%d %H:%M"))
-            with open(args.out, "a") as f:
-                f.write(json.dumps(row, default=float) + "\n")
-            print(f"seed {row['seed']}: {row['status']} porosity {row.get('porosity_interior', float('nan')):.4f} "
-                  f"CPU {row['cpu_s']:.0f} s, simulated {row.get('sim_time') or float('nan'):.2f} s", flush=True)
+    for row in build_pending(args, spec, cpu_pack, quench_after=spec.solver.quench_after,
+                             shake_seconds=args.shake_seconds, freeze_depth=spec.solver.freeze_depth):
+        print(f"seed {row['seed']}: {row['status']} porosity {row.get('porosity_interior', float('nan')):.4f} "
+              f"CPU {row['cpu_s']:.0f} s, simulated {row.get('sim_time') or float('nan'):.2f} s", flush=True)
     rows = [json.loads(line) for line in args.out.read_text().splitlines() if line.strip()]
     ok = [r for r in rows if r["status"] == "ok"]
     m, h, n = ci95([r["porosity_interior"] for r in ok])
