@@ -53,7 +53,8 @@ def measure(n: int, shape: str, repeats: int, freeze_depth: float | None = None,
                      "mj_step_s": prov["wall_time"]["mj_step"], "timestep": prov["solver"]["timestep"],
                      "max_pen_over_d": prov["max_penetration"] / 0.01, "seed": seed0 + r,
                      "frozen": sum(lay.get("frozen", 0) for lay in prov["layers"]),
-                     "threads": prov["solver"]["threads"], "freeze_depth": prov["solver"]["freeze_depth"]})
+                     "threads": prov["solver"]["threads"], "freeze_depth": prov["solver"]["freeze_depth"],
+                     "phase_wall_s": prov["wall_time"], "reopen": prov["reopen"]})
     med = rows[int(np.argsort(walls)[len(walls) // 2])]
     med.update({"n": n, "shape": shape, "repeats": repeats, "wall_all": walls, "cpu_all": [r["cpu_s"] for r in rows],
                 "steps_per_s": med["steps"] / med["wall_s"], "python_share": 1 - med["mj_step_s"] / med["wall_s"],

@@ -110,10 +110,11 @@ def assemble_pack(spec: PackSpec, sim: Simulation, provenance: dict, lid: LidSta
 SUPPORT_GAP = 1e-3
 """A grain without a contact whose gap to a neighbour, a wall or the lid is at most this
 fraction of its diameter is supported all the same: a grain resting on the floor or on
-another grain sits at an equilibrium overlap of ~1 um, and at the pack's final instant some
-small ones are a fraction of a micrometre clear of it (0.04-0.7 um on 2500 log-normal Perlin
-grains; the next steps bring them back into contact: benchmarks/RESULTS.md, "Grains touching
-nothing"). 1e-3 d is 10 um for a 1 cm grain, which a free fall closes in 1.4 ms."""
+another grain jitters about a small overlap, and where the pack ends with small grains asleep
+(MuJoCo's sleeping, backend 'cpu') some are a fraction of a micrometre clear of their support
+(0.008-0.76 um for 58 of 2500 log-normal Perlin grains; stepped on, they are back in contact:
+benchmarks/RESULTS.md, "the grains touching nothing"). 1e-3 d is 10 um for a 1 cm grain,
+which a free fall closes in 1.4 ms."""
 
 
 def check_pack(pack: Pack, radius: np.ndarray, gaps=None) -> dict:
