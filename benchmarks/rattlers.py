@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 from pathlib import Path
 
@@ -25,6 +26,10 @@ import numpy as np
 
 from particula_mj.pack import Pack
 from particula_mj.sim.cpu import body_gaps
+
+sys.path.insert(0, str(Path(__file__).resolve().parent / "gpu"))
+
+from cpu_twin import at_least_one  # noqa: E402
 
 SAMPLE_SECONDS = 0.01
 
@@ -37,10 +42,10 @@ def grain_geoms(m: mujoco.MjModel, n: int) -> tuple[np.ndarray, np.ndarray]:
     return bodies, owner[m.geom_bodyid]
 
 
-def sample(m, d, grain_of_geom, moving, d_min) -> tuple[int, float]:
-    """(grains touching nothing, deepest contact / d_min) at this state."""
+def touched_and_deepest(m, d, grain_of_geom, n) -> tuple[np.ndarray, float]:
+    """(n,) whether each grain is in a contact, and the deepest contact, m, after ``mj_forward``."""
     mujoco.mj_forward(m, d)
-    touched = np.zeros(len(moving), bool)
+    touched = np.zeros(n, bool)
     deepest = 0.0
     for k in range(d.ncon):
         c = d.contact[k]
@@ -49,6 +54,12 @@ def sample(m, d, grain_of_geom, moving, d_min) -> tuple[int, float]:
             if i >= 0:
                 touched[i] = True
         deepest = max(deepest, -c.dist)
+    return touched, deepest
+
+
+def sample(m, d, grain_of_geom, moving, d_min) -> tuple[int, float]:
+    """(grains touching nothing, deepest contact / d_min) at this state."""
+    touched, deepest = touched_and_deepest(m, d, grain_of_geom, len(moving))
     return int((moving & ~touched).sum()), deepest / d_min
 
 
@@ -57,12 +68,7 @@ def describe_start(pack: Pack) -> dict:
     m, d = pack.to_mujoco()
     bodies, grain_of_geom = grain_geoms(m, pack.n)
     moving = np.asarray(pack.active, bool) & ~np.asarray(pack.cemented, bool)
-    mujoco.mj_forward(m, d)
-    touched = np.zeros(pack.n, bool)
-    for k in range(d.ncon):
-        for g in d.contact[k].geom:
-            if grain_of_geom[g] >= 0:
-                touched[grain_of_geom[g]] = True
+    touched, _ = touched_and_deepest(m, d, grain_of_geom, pack.n)
     alone = np.flatnonzero(moving & ~touched)
     gap, nearest = body_gaps(m, d, bodies[alone], cap=0.05 * float(pack.scale.max()))
     names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, int(h)) or "" if h >= 0 else "none" for h in nearest]
@@ -106,14 +112,29 @@ def run_variant(pack: Pack, solver: str, iterations: int, seconds: float) -> dic
             "deepest_last": depths[-1], "cpu_s": time.process_time() - c0}
 
 
+def run_time(text: str) -> float:
+    """argparse type: simulated s, at least one sample interval (otherwise a one-line usage
+    error, exit 2)."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not (value >= SAMPLE_SECONDS and np.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"{text!r}: must be a number of seconds >= {SAMPLE_SECONDS}")
+    return value
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("pack", type=Path)
-    ap.add_argument("--time", type=float, default=0.3, help="simulated s per variant")
-    ap.add_argument("--iterations", type=int, default=200, help="CG iterations of the second variant")
+    ap.add_argument("--time", type=run_time, default=0.3, help="simulated s per variant (>= 0.01)")
+    ap.add_argument("--iterations", type=at_least_one, default=200, help="CG iterations of the second variant")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
-    pack = Pack.load(args.pack)
+    try:
+        pack = Pack.load(args.pack)
+    except (OSError, ValueError, KeyError) as e:
+        ap.exit(2, f"rattlers: pack = '{args.pack}': cannot be read as a pack ({e})\n")
     own = pack.provenance["solver"]
     rows = [describe_start(pack)]
     rows += [run_variant(pack, solver, iterations, args.time)

@@ -32,7 +32,7 @@ def before_and_after(spec, save_dir: Path | None = None) -> dict:
     """Build one pack (worker), keeping the state the re-open replay started from; with
     ``save_dir``, the pack (after the replay) is saved there as ``seed_<seed>.h5``."""
     from particula_mj.sim import protocol
-    from particula_mj.sim.assemble import SUPPORT_GAP, check_pack
+    from particula_mj.sim.assemble import SUPPORT_GAP, check_pack, grains_without_contact
     from particula_mj.sim.cpu import RELEASED
 
     start = {}
@@ -40,12 +40,11 @@ def before_and_after(spec, save_dir: Path | None = None) -> dict:
 
     def recording(sim):
         contacts = sim.contacts()
-        touched = np.zeros(sim.pop.n, bool)
-        touched[contacts.pairs[contacts.pairs >= 0]] = True
-        alone = np.flatnonzero(~touched & (sim.status == RELEASED))
+        alone = grains_without_contact(contacts, sim.status == RELEASED)
         gap = dict(zip(alone.tolist(), sim.gaps(alone, 2 * SUPPORT_GAP * sim.pop.diameter.max())))
-        start.update(poses=sim.poses().copy(), contacts=contacts, time=float(sim.data.time),
-                     radius=sim.pop.radius.copy(), speed=_all_speeds(sim), gaps=lambda idx, cap: np.array([gap[i] for i in idx]))
+        start.update(poses=sim.poses().copy(), contacts=contacts, alone=alone, time=float(sim.data.time),
+                     radius=sim.pop.radius.copy(), speed=_all_speeds(sim),
+                     gaps=lambda idx, cap: np.array([gap[i] for i in idx]))
         return real(sim)
 
     protocol.settle_for_reopening = recording
@@ -84,10 +83,7 @@ def _all_speeds(sim) -> np.ndarray:
 def _touching_nothing(pack, start: dict) -> dict:
     """The grains that touch nothing when the replay starts: how many, their sizes and speeds
     against all grains'."""
-    touched = np.zeros(pack.n, bool)
-    pairs = start["contacts"].pairs
-    touched[pairs[pairs >= 0]] = True
-    alone = np.flatnonzero(~touched & pack.active)
+    alone = start["alone"]
     d = pack.scale / np.median(pack.scale)
     v = start["speed"]
     q = lambda x: [float(y) for y in np.quantile(x, [0.1, 0.5, 0.9])] if len(x) else []  # noqa: E731

@@ -1,8 +1,8 @@
 """MuJoCo's thread pool (``solver.threads``) against one thread, on the same state (issue 16).
 
 N spheres (1 cm, friction 0.5, the 'balanced' preset, an auto-sized 1:1:1 box) are released
-at once on a lattice (spacing 1.5 d, each grain shifted sideways by up to 0.15 d) above the floor, sleeping off, and stepped until they form a
-pile; from that snapshot
+at once on a lattice (spacing 1.5 d, each grain shifted sideways by up to 0.15 d) above the
+floor, sleeping off, and stepped until they form a pile; from that snapshot
 the same ``--steps`` steps are timed with 1 thread and with ``--threads`` threads, alternately,
 ``--repeats`` times (each from a copy of the snapshot). Reports wall and CPU ms per step
 (medians), the speed-up (wall, 1 thread / n threads), whether the states after the steps are
@@ -42,10 +42,9 @@ def pile(n: int, warmup: float) -> Simulation:
     nx, ny = max(1, int(2 * hx / d)), max(1, int(2 * hy / d))
     k = np.arange(n)
     pos = np.column_stack([-hx + d / 2 + d * (k % nx), -hy + d / 2 + d * ((k // nx) % ny), d / 2 + d * (k // (nx * ny))])
-    # +-0.15 d of horizontal jitter (seeded): unperturbed, the lattice falls as straight columns,
-    # one contact a grain and one island a column, which is not a pile
-    jitter = np.random.default_rng(0).uniform(-0.1, 0.1, size=(n, 2)) * d
-    pos[:, :2] += jitter
+    # sideways jitter of up to 0.1 of the spacing (0.15 diameters; seeded): unperturbed, the
+    # lattice falls as straight columns, one contact a grain and one island a column, not a pile
+    pos[:, :2] += np.random.default_rng(0).uniform(-0.1, 0.1, size=(n, 2)) * d
     quat = np.tile([1.0, 0, 0, 0], (n, 1))
     sim.release(idx, pos, quat, np.zeros((n, 3)))
     sim.step(max(1, int(round(warmup / opts.timestep))))

@@ -26,15 +26,26 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from dense_study import ci95, cpu_pack, paper_spec  # noqa: E402
 
 
+def at_least_one(text: str) -> int:
+    """argparse type: an integer >= 1 (otherwise a one-line usage error, exit 2)."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{text!r}: must be an integer >= 1")
+    return value
+
+
 def unit_arguments(ap: argparse.ArgumentParser, amplitude: float = 0.3, grains: int = 500,
                    realizations: int = 16, kind: str = "monodisperse") -> None:
     """The options that name a study unit and its realizations, and where the rows go."""
     ap.add_argument("--kind", default=kind, choices=("monodisperse", "lognormal"))
     ap.add_argument("--amplitude", type=float, default=amplitude)
     ap.add_argument("--grains", type=int, default=grains)
-    ap.add_argument("--realizations", type=int, default=realizations)
+    ap.add_argument("--realizations", type=at_least_one, default=realizations)
     ap.add_argument("--preset", default="balanced")
-    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--jobs", type=at_least_one, default=1)
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--save-dir", type=Path, default=None, help="also save each pack there (seed_<seed>.h5)")
 

@@ -117,6 +117,13 @@ benchmarks/RESULTS.md, "the grains touching nothing"). 1e-3 d is 10 um for a 1 c
 which a free fall closes in 1.4 ms."""
 
 
+def grains_without_contact(contacts, moving: np.ndarray) -> np.ndarray:
+    """Ids of the grains flagged in ``moving`` (n,) that appear in no pair of ``contacts``."""
+    touched = np.zeros(len(moving), bool)
+    touched[contacts.pairs[contacts.pairs >= 0]] = True
+    return np.flatnonzero(moving & ~touched)
+
+
 def check_pack(pack: Pack, radius: np.ndarray, gaps=None) -> dict:
     """Final checks: every grain inside the container, and supported (touching something).
 
@@ -145,11 +152,7 @@ def check_pack(pack: Pack, radius: np.ndarray, gaps=None) -> dict:
         raise RunFailed(f"{len(bad)} grain(s) ended outside the container, e.g. grain {i} at "
                         f"{np.round(pack.position[i], 5).tolist()} m (container {c.kind} {c.size} m): "
                         f"enlarge container.size or set container.auto_size = true")
-    touched = np.zeros(pack.n, bool)
-    pairs = pack.contacts.pairs
-    touched[pairs[pairs >= 0]] = True
-    moving = pack.active & ~pack.cemented
-    alone = np.flatnonzero(moving & ~touched)
+    alone = grains_without_contact(pack.contacts, pack.active & ~pack.cemented)
     unsupported = len(alone)
     if gaps is not None and len(alone):
         cap = 2 * SUPPORT_GAP * float(pack.scale[alone].max())
@@ -166,4 +169,5 @@ def finish_pack(spec: PackSpec, sim: Simulation, prov: dict, lid: LidState | Non
     return pack
 
 
-__all__ = ["SUPPORT_GAP", "new_pack_scene", "provenance", "container_as_filled", "assemble_pack", "check_pack", "finish_pack"]
+__all__ = ["SUPPORT_GAP", "new_pack_scene", "provenance", "container_as_filled", "assemble_pack", "grains_without_contact", "check_pack",
+           "finish_pack"]
