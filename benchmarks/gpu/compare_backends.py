@@ -1,0 +1,97 @@
+"""GPU study rows against their CPU twins: one study unit's interior porosity on both backends.
+
+Reads the GPU rows of one (kind, amplitude) from study CSVs (``dense_study.py --study``) and
+the CPU twins' JSON lines (``cpu_twin.py``, the same seeds on backend 'cpu'), and prints, for
+each GPU file: the pairs by seed, each side's mean with its 95 % interval (Student t), the
+difference of the means (Welch's t test), the mean paired difference GPU - CPU (paired t
+test, seeds present on both sides), and the ratio of the one-pack standard deviations (F test,
+two-sided). Only rows with status 'ok' count.
+
+    python benchmarks/gpu/compare_backends.py --kind lognormal --amplitude 1.0 \\
+        --gpu benchmarks/gpu/results/study.csv benchmarks/gpu/results/study_own_libraries.csv \\
+        --cpu benchmarks/gpu/results/cpu_twin_lognormal_2500_a1.0.jsonl
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+from scipy import stats
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from dense_study import ci95  # noqa: E402
+
+
+def gpu_rows(path: Path, kind: str, amplitude: float) -> dict[int, float]:
+    """{seed: interior porosity} of the 'ok' rows of one unit in a study CSV."""
+    with open(path, newline="") as f:
+        return {int(r["seed"]): float(r["porosity_interior"]) for r in csv.DictReader(f)
+                if r["kind"] == kind and math.isclose(float(r["amplitude"]), amplitude) and r["status"] == "ok"}
+
+
+def cpu_rows(path: Path) -> dict[int, float]:
+    """{seed: interior porosity} of the 'ok' rows of a cpu_twin.py JSON-lines file."""
+    rows = [json.loads(line) for line in open(path) if line.strip()]
+    return {int(r["seed"]): float(r["porosity_interior"]) for r in rows if r.get("status") == "ok"}
+
+
+def compare(gpu: dict[int, float], cpu: dict[int, float]) -> dict:
+    """Means, intervals and tests of two {seed: porosity} samples (see the module docstring)."""
+    g, c = np.array(list(gpu.values())), np.array(list(cpu.values()))
+    both = sorted(set(gpu) & set(cpu))
+    diff = np.array([gpu[s] - cpu[s] for s in both])
+    out = {"gpu": ci95(g), "cpu": ci95(c), "pairs": [(s, gpu[s], cpu[s]) for s in both]}
+    out["welch_p"] = float(stats.ttest_ind(g, c, equal_var=False).pvalue) if min(len(g), len(c)) > 1 else math.nan
+    out["paired"] = ci95(diff)
+    out["paired_p"] = float(stats.ttest_1samp(diff, 0.0).pvalue) if len(diff) > 1 else math.nan
+    if min(len(g), len(c)) > 1:
+        f = float(g.std(ddof=1) ** 2 / c.std(ddof=1) ** 2)
+        tail = stats.f.cdf(f, len(g) - 1, len(c) - 1)
+        out["sd"] = (float(g.std(ddof=1)), float(c.std(ddof=1)))
+        out["f_p"] = float(2 * min(tail, 1 - tail))
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--kind", required=True, choices=("monodisperse", "lognormal"))
+    ap.add_argument("--amplitude", type=float, required=True)
+    ap.add_argument("--gpu", type=Path, nargs="+", required=True, help="study CSVs")
+    ap.add_argument("--cpu", type=Path, required=True, help="cpu_twin.py JSON lines")
+    args = ap.parse_args(argv)
+    for p in [*args.gpu, args.cpu]:
+        if not p.is_file():
+            ap.error(f"{p}: no such file")
+    cpu = cpu_rows(args.cpu)
+    if len(cpu) == 0:
+        ap.error(f"{args.cpu}: no 'ok' rows")
+    print(f"{args.kind} amplitude {args.amplitude:g}; CPU: {args.cpu} ({len(cpu)} packs)")
+    for path in args.gpu:
+        gpu = gpu_rows(path, args.kind, args.amplitude)
+        if len(gpu) == 0:
+            print(f"\n{path}: no 'ok' rows of this unit")
+            continue
+        r = compare(gpu, cpu)
+        print(f"\nGPU: {path} ({len(gpu)} packs)")
+        print("| seed | GPU | CPU | GPU - CPU |\n|---:|---:|---:|---:|")
+        for s, a, b in r["pairs"]:
+            print(f"| {s} | {a:.5f} | {b:.5f} | {a - b:+.5f} |")
+        (gm, gh, gn), (cm, ch, cn), (dm, dh, dn) = r["gpu"], r["cpu"], r["paired"]
+        print(f"GPU {gm:.4f} +- {gh:.4f} ({gn}); CPU {cm:.4f} +- {ch:.4f} ({cn}); "
+              f"difference {gm - cm:+.4f}, Welch p = {r['welch_p']:.3g}")
+        print(f"paired by seed: {dm:+.4f} +- {dh:.4f} ({dn} pairs, {int((np.array([a - b for _, a, b in r['pairs']]) > 0).sum())} "
+              f"positive), p = {r['paired_p']:.3g}")
+        if "sd" in r:
+            print(f"one pack's SD: GPU {r['sd'][0]:.4f}, CPU {r['sd'][1]:.4f}, F test p = {r['f_p']:.3g}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
