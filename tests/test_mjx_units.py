@@ -21,7 +21,7 @@ from dense_study import paper_spec  # noqa: E402
 from particula_mj.sim.batch import realization_specs  # noqa: E402
 from particula_mj.sim.mjx.protocol import new_stepper, plan_protocol_batch, run_protocol  # noqa: E402
 from particula_mj.sim.mjx.staging import grain_layout  # noqa: E402
-from particula_mj.sim.mjx.units import PREFIX, merge_plans, mesh_map, shared_timestep  # noqa: E402
+from particula_mj.sim.mjx.units import PREFIX, merge_plans, mesh_map, plan_own_worlds, shared_timestep  # noqa: E402
 
 needs_warp = pytest.mark.skipif(importlib.util.find_spec("warp") is None,
                                 reason="needs warp-lang (MuJoCo Warp's CPU kernels)")
@@ -72,7 +72,21 @@ def test_units_that_cannot_share_a_batch_are_refused(plans):
 def own_lognormal():
     """Two log-normal realizations, each planned alone (its own drawn sizes), one timestep."""
     specs = realization_specs(paper_spec("lognormal", 0.2, N, preset="fast"), 2)
-    return specs, [plan_protocol_batch([s], "jax") for s in shared_timestep(specs)]
+    return specs, plan_own_worlds(specs, "jax", threads=2)
+
+
+def test_worlds_planned_in_threads_are_the_worlds_planned_one_after_another(own_lognormal):
+    specs, plans = own_lognormal
+    serial = [plan_protocol_batch([s], "jax") for s in shared_timestep(specs)]
+    for a, b in zip(plans, serial):
+        np.testing.assert_array_equal(a.staged_qpos, b.staged_qpos)
+        np.testing.assert_array_equal(a.pop.diameter, b.pop.diameter)
+        for field in ("body_mass", "body_inertia", "geom_size", "mesh_vert", "geom_dataid"):
+            np.testing.assert_array_equal(getattr(a.mjx_model, field), getattr(b.mjx_model, field))
+        assert (a.vcap, a.opts.timestep) == (b.vcap, b.opts.timestep)
+    assert not np.array_equal(plans[0].pop.diameter, plans[1].pop.diameter)   # two draws: the check can fail
+    with pytest.raises(ValueError, match="threads: 0; must be an integer >= 1"):
+        plan_own_worlds(specs, "jax", threads=0)
 
 
 def test_worlds_with_their_own_sizes_share_one_timestep_and_keep_their_own_fall_speed_cap(own_lognormal):

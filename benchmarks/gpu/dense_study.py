@@ -69,7 +69,7 @@ FIELDS = ("kind", "amplitude", "grains", "world", "seed", "library_seed", "batch
           "max_hull_vertices", "status", "porosity_bulk", "porosity_interior", "coordination", "max_pen_over_d",
           "unsupported", "sim_time_done", "shake_time", "shake_reason", "final_max_speed", "final_mean_speed",
           "lid_force", "lid_target", "batch_wall_s", "batch_compile_s", "batch_steps", "phase_times", "quenched",
-          "failure", "rattles")
+          "failure", "rattles", "mean_pen_over_d", "median_pen_over_d", "overlapping_contacts")
 
 
 def paper_spec(kind: str, amplitude: float, n: int, *, preset: str, protocol: str = "dense", seed: int = 2019,
@@ -111,6 +111,20 @@ def ci95(x) -> tuple[float, float, int]:
 
 # --- one MJX batch of the protocol ---------------------------------------------------------
 
+def contact_depths(pack) -> dict:
+    """Depth of the grain-grain contacts that overlap, over the smaller grain's diameter:
+    'mean_pen_over_d' and 'median_pen_over_d' (NaN without such a contact), and
+    'overlapping_contacts' (their count)."""
+    c = pack.contacts
+    grains = (c.pairs >= 0).all(axis=1) & (c.distance < 0)
+    if not grains.any():
+        return {"mean_pen_over_d": math.nan, "median_pen_over_d": math.nan, "overlapping_contacts": 0}
+    smaller = np.minimum(pack.scale[c.pairs[grains, 0]], pack.scale[c.pairs[grains, 1]])
+    depth = -c.distance[grains] / smaller
+    return {"mean_pen_over_d": float(depth.mean()), "median_pen_over_d": float(np.median(depth)),
+            "overlapping_contacts": int(grains.sum())}
+
+
 def summarize_pack(pack) -> dict:
     """Porosity and coordination of one pack; ``pack`` may be the path of a saved pack (a
     worker process loads it: packs do not pickle), which is then deleted."""
@@ -124,6 +138,7 @@ def summarize_pack(pack) -> dict:
     s = summarize(pack, 0.0, WALL_BAND)
     return {"porosity_bulk": s.porosity_bulk, "porosity_interior": s.porosity_interior,
             "coordination": s.coordination_mean, "max_pen_over_d": s.max_penetration_over_d,
+            **contact_depths(pack),
             "unsupported": pack.provenance.get("unsupported_grains"),
             "without_contact": pack.provenance.get("grains_without_contact"),
             "lid_force": pack.lid.force if pack.lid is not None else math.nan,
@@ -175,7 +190,7 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     from particula_mj.sim.batch import realization_specs
     from particula_mj.sim.mjx.protocol import PHASE_NAMES as PHASES
     from particula_mj.sim.mjx.protocol import finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol
-    from particula_mj.sim.mjx.units import merge_plans, shared_timestep
+    from particula_mj.sim.mjx.units import merge_plans, plan_own_worlds
 
     t0 = time.perf_counter()
     # worlds are staged in the pool (ballistic columns: ~2 s a world of 2500 grains on one core,
@@ -185,7 +200,7 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
         raise ValueError("own_libraries needs a merged batch (impl 'warp')")
     groups = [realization_specs(s, nworld) for s in specs]
     if own_libraries:
-        plans = [plan_protocol_batch([r], impl) for r in shared_timestep([r for g in groups for r in g])]
+        plans = plan_own_worlds([r for g in groups for r in g], impl)
     else:
         plans = [plan_protocol_batch(g, impl, map=mapper) for g in groups]
     plan = merge_plans(plans) if merge else plans[0]

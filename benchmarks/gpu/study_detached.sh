@@ -2,7 +2,8 @@
 # The headline study as one detached process that outlives device calls on a warm machine
 # (no re-planning between calls; study_call.sh instead restarts from checkpoints each call).
 #   bash benchmarks/gpu/study_detached.sh start BUDGET_S [dense_study.py options...]
-#   bash benchmarks/gpu/study_detached.sh poll WAIT_S    # wait up to WAIT_S for it to end; copy results to $OUT
+#   bash benchmarks/gpu/study_detached.sh poll WAIT_S    # wait up to WAIT_S for it to end; copy results
+#                                                        # (and the batches' final poses, qpos/) to $OUT
 # The run works in /tmp/study; its log is /tmp/study/nohup.txt (Warp's module lines left out here).
 set -u
 mode=$1; shift
@@ -12,6 +13,11 @@ copy() {
     [ -f "$f" ] && cp "$f" "${OUT:-/tmp}"/
   done
   grep -v '^Module ' /tmp/study/nohup.txt > "${OUT:-/tmp}"/nohup.txt 2>/dev/null
+  # the finished batches' final poses (float32, ~1 MB a 16-world batch of 2500 grains), for
+  # benchmarks/gpu/gpu_poses_on_cpu.py
+  if ls /tmp/study/qpos/*.npz >/dev/null 2>&1; then
+    mkdir -p "${OUT:-/tmp}"/qpos && cp /tmp/study/qpos/*.npz "${OUT:-/tmp}"/qpos/
+  fi
 }
 if [ "$mode" = start ]; then
   budget=$1; shift

@@ -149,6 +149,32 @@ def shared_timestep(specs: list) -> list:
     return [replace(s, solver=replace(s.solver, timestep=dt)) for s in specs]
 
 
+def plan_own_worlds(specs: list, impl: str, threads: int | None = None) -> list[ProtocolPlan]:
+    """One plan a world, each with the grains its own seed draws (for :func:`merge_plans`):
+    the specs get one timestep (:func:`shared_timestep`) and are planned alone
+    (:func:`~.protocol.plan_protocol_batch`) in ``threads`` threads (default: one a CPU).
+    MuJoCo's compile, over half of a 2500-grain plan, releases the GIL, and a plan is a
+    function of its own spec alone, so the plans are those made one after another (one after
+    another, 16 log-normal 2500-grain plans took 265 s on the GPU host; benchmarks/RESULTS.md).
+
+    Args:
+        specs: the worlds' specs (e.g. ``realization_specs`` of one unit), in batch order.
+        impl: 'jax' or 'warp'.
+        threads: at most this many plans at once (>= 1).
+    """
+    from concurrent.futures import ThreadPoolExecutor
+    import os
+
+    from .protocol import plan_protocol_batch
+
+    if threads is not None and threads < 1:
+        raise ValueError(f"threads: {threads!r}; must be an integer >= 1")
+    worlds = shared_timestep(list(specs))
+    workers = max(1, min(len(worlds), threads or os.cpu_count() or 1))
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        return list(pool.map(lambda s: plan_protocol_batch([s], impl), worlds))
+
+
 def merge_plans(plans: list[ProtocolPlan]) -> MergedPlan:
     """One batch of every world of ``plans`` (unit after unit).
 
@@ -262,4 +288,4 @@ def device_differences(merged: mujoco.MjModel, unit_models: list, dataids: list)
     return out
 
 
-__all__ = ["MergedPlan", "merge_plans", "mesh_map", "device_differences"]
+__all__ = ["MergedPlan", "merge_plans", "plan_own_worlds", "shared_timestep", "mesh_map", "device_differences"]

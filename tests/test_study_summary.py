@@ -1,0 +1,40 @@
+"""The GPU study's per-pack contact depths (benchmarks/gpu/dense_study.py ``contact_depths``),
+the figure its rows and the CPU twins' carry to compare how deep each backend's contacts are."""
+
+import math
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks" / "gpu"))
+from dense_study import contact_depths  # noqa: E402
+
+from particula_mj.analysis.synthetic import sphere_pack  # noqa: E402
+from particula_mj.pack import CONTAINER_ID, Contacts  # noqa: E402
+
+
+def pack_with_contacts(pairs, distance):
+    """Three spheres of 10, 20 and 40 mm with the given contacts (pairs (k, 2), gaps (k,), m)."""
+    pack = sphere_pack([[0.0, 0.0, 0.005], [0.03, 0.0, 0.01], [0.09, 0.0, 0.02]], [0.01, 0.02, 0.04])
+    k = len(pairs)
+    contacts = Contacts(np.asarray(pairs, int).reshape(k, 2), np.zeros((k, 3)), np.tile([0.0, 0.0, 1.0], (k, 1)),
+                        np.ones(k), np.zeros(k), np.asarray(distance, float))
+    return replace(pack, contacts=contacts)
+
+
+def test_depths_are_over_the_smaller_grain_and_leave_out_walls_and_gaps():
+    # grain pairs 0-1 (smaller 10 mm) 1 mm deep, 1-2 (smaller 20 mm) 0.5 mm deep; a wall
+    # contact 5 mm deep and a grain pair 1 mm apart must not count
+    pack = pack_with_contacts([[0, 1], [1, 2], [2, CONTAINER_ID], [0, 2]], [-0.001, -0.0005, -0.005, 0.001])
+    out = contact_depths(pack)
+    assert out["overlapping_contacts"] == 2
+    assert math.isclose(out["mean_pen_over_d"], (0.1 + 0.025) / 2, rel_tol=1e-12)
+    assert math.isclose(out["median_pen_over_d"], (0.1 + 0.025) / 2, rel_tol=1e-12)
+
+
+def test_no_overlapping_grain_pair_gives_nan():
+    out = contact_depths(pack_with_contacts([[0, CONTAINER_ID]], [-0.002]))
+    assert out["overlapping_contacts"] == 0
+    assert math.isnan(out["mean_pen_over_d"]) and math.isnan(out["median_pen_over_d"])
