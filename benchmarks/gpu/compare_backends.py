@@ -5,7 +5,8 @@ the CPU twins' JSON lines (``cpu_twin.py``, the same seeds on backend 'cpu'), an
 each GPU file: the pairs by seed, each side's mean with its 95 % interval (Student t), the
 difference of the means (Welch's t test), the mean paired difference GPU - CPU (paired t
 test, seeds present on both sides), and the ratio of the one-pack standard deviations (F test,
-two-sided). Only rows with status 'ok' count.
+two-sided). With several GPU files, each later one is then compared with the first in the
+same way. Only rows with status 'ok' count.
 
     python benchmarks/gpu/compare_backends.py --kind lognormal --amplitude 1.0 \\
         --gpu benchmarks/gpu/results/study.csv benchmarks/gpu/results/study_own_libraries.csv \\
@@ -90,6 +91,14 @@ def main(argv=None) -> int:
               f"positive), p = {r['paired_p']:.3g}")
         if "sd" in r:
             print(f"one pack's SD: GPU {r['sd'][0]:.4f}, CPU {r['sd'][1]:.4f}, F test p = {r['f_p']:.3g}")
+    first = gpu_rows(args.gpu[0], args.kind, args.amplitude)
+    for path in args.gpu[1:]:                 # the GPU runs against the first (e.g. shared against own grains)
+        other = gpu_rows(path, args.kind, args.amplitude)
+        if len(first) > 1 and len(other) > 1:
+            r = compare(other, first)
+            print(f"\n{path} against {args.gpu[0]}: {r['gpu'][0] - r['cpu'][0]:+.4f} (Welch p = {r['welch_p']:.3g}); "
+                  f"paired by seed {r['paired'][0]:+.4f} +- {r['paired'][1]:.4f} (p = {r['paired_p']:.3g}); "
+                  f"SD {r['sd'][0]:.4f} against {r['sd'][1]:.4f} (F test p = {r['f_p']:.3g})")
     return 0
 
 
