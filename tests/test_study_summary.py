@@ -1,5 +1,7 @@
-"""The GPU study's per-pack contact depths (benchmarks/gpu/dense_study.py ``contact_depths``),
-the figure its rows and the CPU twins' carry to compare how deep each backend's contacts are."""
+"""Helpers of the GPU study's rows (benchmarks/gpu/dense_study.py): the per-pack contact depths
+(``contact_depths``), which its rows and the CPU twins' carry to compare how deep each
+backend's contacts are, and how a unit's grains were drawn (``grain_draws``), which keeps a
+resumed study from mixing worlds with their own grains and worlds sharing a library."""
 
 import math
 import sys
@@ -9,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks" / "gpu"))
-from dense_study import contact_depths  # noqa: E402
+from dense_study import contact_depths, grain_draws  # noqa: E402
 
 from particula_mj.analysis.synthetic import sphere_pack  # noqa: E402
 from particula_mj.pack import CONTAINER_ID, Contacts  # noqa: E402
@@ -38,3 +40,10 @@ def test_no_overlapping_grain_pair_gives_nan():
     out = contact_depths(pack_with_contacts([[0, CONTAINER_ID]], [-0.002]))
     assert out["overlapping_contacts"] == 0
     assert math.isnan(out["mean_pen_over_d"]) and math.isnan(out["median_pen_over_d"])
+
+
+def test_grain_draws_tell_own_grains_from_a_shared_library():
+    rows = [{"kind": "lognormal", "amplitude": "1.0", "seed": s, "library_seed": s} for s in ("7", "8")]
+    rows += [{"kind": "lognormal", "amplitude": "0.0", "seed": s, "library_seed": "7"} for s in ("7", "8")]
+    rows += [{"kind": "monodisperse", "amplitude": "0.2", "seed": "7", "library_seed": "7"}]   # one world: either
+    assert grain_draws(rows) == {("lognormal", 1.0): True, ("lognormal", 0.0): False}

@@ -330,6 +330,22 @@ class Pending:
         self.items = keep
 
 
+def refuse(message: str) -> None:
+    """Bad input found while running: one line on stderr, exit status 2."""
+    print(f"dense_study.py: {message}", file=sys.stderr)
+    raise SystemExit(2)
+
+
+def grain_draws(rows: list[dict]) -> dict[tuple[str, float], bool]:
+    """Per unit (kind, amplitude) of study rows: True where every world has its own seed's
+    grains (``--own-libraries``: library seed = seed), False where they share one library.
+    Units of one world, which could be either, are left out."""
+    own: dict[tuple[str, float], list[bool]] = {}
+    for r in rows:
+        own.setdefault((r["kind"], float(r["amplitude"])), []).append(r["library_seed"] == r["seed"])
+    return {unit: all(v) for unit, v in own.items() if len(v) > 1}
+
+
 def study(out: Path, args, pool, log, pending: Pending) -> None:
     """Run the study's units that are not in study.csv yet, while the budget lasts (summaries
     are made in ``pool`` while the GPU runs the next unit)."""
@@ -339,8 +355,13 @@ def study(out: Path, args, pool, log, pending: Pending) -> None:
         rows = read_rows(Path(args.resume))
         other = {(r["grains"], r["preset"]) for r in rows} - {(str(args.grains), args.preset)}
         if other:
-            raise SystemExit(f"--resume {args.resume}: has rows of (grains, preset) {sorted(other)}, "
-                             f"not this run's ({args.grains}, {args.preset!r})")
+            refuse(f"--resume {args.resume}: has rows of (grains, preset) {sorted(other)}, "
+                   f"not this run's ({args.grains}, {args.preset!r})")
+        mixed = sorted(unit for unit, own in grain_draws(rows).items() if own != args.own_libraries)
+        if mixed:
+            have = "their own" if not args.own_libraries else "their unit's first seed's"
+            refuse(f"--resume {args.resume}: units {mixed} have worlds with {have} grains, and this "
+                   f"run {'has' if args.own_libraries else 'has no'} --own-libraries; resume a CSV made the same way")
         if rows:
             append_rows(path, rows)
     done = {(r["kind"], float(r["amplitude"])) for r in rows}
