@@ -545,12 +545,14 @@ def plan_protocol_batch(specs, impl: str, map=map) -> ProtocolPlan:
 
 
 def new_stepper(plan, impl: str, chunk_time: float = 0.05, budget: WarpBudget | None = None):
-    """The device stepper for ``plan``: a segment is one shaking step (1 / shaking.frequency,
-    in whole timesteps), a chunk about ``chunk_time`` s of whole segments.
+    """The stepper for ``plan``: a segment is one shaking step (1 / shaking.frequency, in
+    whole timesteps), a chunk about ``chunk_time`` s of whole segments.
 
-    A :class:`ProtocolPlan` is stepped through MJX (:class:`~.stepper.ProtocolStepper`); a
-    merged plan of several units (:class:`.units.MergedPlan`, impl='warp' only) by MuJoCo Warp
-    directly with its per-world model arrays (:class:`.warp_stepper.WarpProtocolStepper`).
+    A :class:`ProtocolPlan` is stepped through MJX (:class:`~.stepper.ProtocolStepper`), or
+    with impl='cpu' by MuJoCo's C library, world after world (:class:`.cpu_stepper.CpuProtocolStepper`,
+    float64: the reference); a merged plan of several units (:class:`.units.MergedPlan`,
+    impl='warp' only) by MuJoCo Warp directly with its per-world model arrays
+    (:class:`.warp_stepper.WarpProtocolStepper`).
     """
     from ..compaction import LID_HOLD_DAMPING, LID_RAMP
 
@@ -561,6 +563,13 @@ def new_stepper(plan, impl: str, chunk_time: float = 0.05, budget: WarpBudget | 
     segments = max(1, int(round(chunk_time / (seg * dt))))
     kw = dict(segment_steps=seg, segments=segments, lid_ramp_steps=int(round(LID_RAMP / dt)),
               lid_hold_damping=LID_HOLD_DAMPING, budget=budget)
+    if impl == "cpu":
+        if hasattr(plan, "world_fields"):
+            raise ValueError("impl = 'cpu': steps one unit's plan (a merged batch's per-world model arrays are "
+                             "MuJoCo Warp's); plan each world alone (units.plan_own_worlds)")
+        from .cpu_stepper import CpuProtocolStepper
+
+        return CpuProtocolStepper(plan.mjx_model, plan.nworld, **kw)
     if hasattr(plan, "world_fields"):
         if impl != "warp":
             raise ValueError(f"impl = {impl!r}: a merged batch of several shape libraries runs on impl='warp' only "
