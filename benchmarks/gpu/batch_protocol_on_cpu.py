@@ -25,7 +25,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from cpu_twin import at_least_one  # noqa: E402
+from cpu_twin import at_least_one, batch_arguments  # noqa: E402
 from dense_study import paper_spec, summarize_pack  # noqa: E402
 
 
@@ -57,11 +57,7 @@ def run_world(spec, amplitude: float, world: int, max_time: float) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--kind", required=True, choices=("monodisperse", "lognormal"))
-    ap.add_argument("--amplitudes", type=float, nargs="+", required=True, help="the batch's units, in its order")
-    ap.add_argument("--grains", type=at_least_one, default=2500)
-    ap.add_argument("--realizations", type=at_least_one, default=8)
-    ap.add_argument("--preset", default="balanced")
+    batch_arguments(ap)
     ap.add_argument("--worlds", type=int, nargs="+", required=True, help="world indices of the batch")
     ap.add_argument("--max-time", type=float, default=10.0, help="simulated s cap, as the study's --max-time")
     ap.add_argument("--jobs", type=at_least_one, default=1)

@@ -50,6 +50,16 @@ def unit_arguments(ap: argparse.ArgumentParser, amplitude: float = 0.3, grains: 
     ap.add_argument("--save-dir", type=Path, default=None, help="also save each pack there (seed_<seed>.h5)")
 
 
+def batch_arguments(ap: argparse.ArgumentParser) -> None:
+    """The options that name a study batch: its kind, its units' amplitudes (in the batch's
+    order), grains, realizations a unit and preset."""
+    ap.add_argument("--kind", required=True, choices=("monodisperse", "lognormal"))
+    ap.add_argument("--amplitudes", type=float, nargs="+", required=True, help="the batch's units, in its order")
+    ap.add_argument("--grains", type=at_least_one, default=2500)
+    ap.add_argument("--realizations", type=at_least_one, default=8)
+    ap.add_argument("--preset", default="balanced")
+
+
 def unit_spec(args):
     """The study's spec for the unit the options name, one MuJoCo thread a pack."""
     from particula_mj import spec as S

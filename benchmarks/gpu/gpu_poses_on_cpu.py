@@ -32,7 +32,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from cpu_twin import at_least_one  # noqa: E402
+from cpu_twin import batch_arguments  # noqa: E402
 from dense_study import paper_spec, summarize_pack  # noqa: E402
 
 
@@ -94,11 +94,7 @@ def row(stage: str, w: int, spec, pack, extra: dict) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--kind", required=True, choices=("monodisperse", "lognormal"))
-    ap.add_argument("--amplitudes", type=float, nargs="+", required=True, help="the batch's units, in its order")
-    ap.add_argument("--grains", type=at_least_one, default=2500)
-    ap.add_argument("--realizations", type=at_least_one, default=8)
-    ap.add_argument("--preset", default="balanced")
+    batch_arguments(ap)
     ap.add_argument("--own-libraries", action="store_true")
     ap.add_argument("--impl", default="warp", choices=("jax", "warp"))
     ap.add_argument("--qpos", type=Path, required=True, help="the batch's qpos npz")

@@ -23,8 +23,7 @@ import mujoco
 import numpy as np
 
 from .backend import check_chunk_stats
-from .staging import grain_layout
-from .stepper import STATE, ChunkInputs, Controls
+from .stepper import STATE, ChunkInputs, set_protocol_fields
 
 
 class CpuProtocolStepper:
@@ -52,14 +51,7 @@ class CpuProtocolStepper:
         if model.opt.enableflags & int(mujoco.mjtEnableBit.mjENBL_SLEEP):
             raise ValueError("model: sleeping is on; the batch's protocol steps every world awake "
                              "(use plan.mjx_model, which has it off)")
-        self.model = model
-        self.nworld = int(nworld)
-        self.segment_steps, self.segments = int(segment_steps), int(segments)
-        self.chunk_steps = self.segment_steps * self.segments
-        self.lid_ramp_steps, self.lid_hold_damping = int(max(1, lid_ramp_steps)), float(lid_hold_damping)
-        self.layout = grain_layout(model)
-        self.controls = Controls.of(model)
-        self.kv_max = -float(model.actuator_biasprm[self.controls.lid_act, 2]) if self.controls.lid_act >= 0 else 0.0
+        set_protocol_fields(self, model, nworld, segment_steps, segments, lid_ramp_steps, lid_hold_damping)
         self.data = [mujoco.MjData(model) for _ in range(self.nworld)]
         lay, c = self.layout, self.controls
         self._q_owner = np.where(lay.q_grain < lay.n, lay.q_grain, -1)      # grain of each qpos entry, -1: none
@@ -70,7 +62,6 @@ class CpuProtocolStepper:
             self._q_lid[c.lid_qadr] = self._v_lid[c.lid_vadr] = True
             self._q_owner[c.lid_qadr] = self._v_owner[c.lid_vadr] = -1
         self._vz = lay.dofadr + 2
-        self.step = 0
 
     def start(self, qpos: np.ndarray) -> None:
         """Set B initial states (zero velocities, activations and warm starts); step counter 0."""

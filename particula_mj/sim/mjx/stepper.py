@@ -78,6 +78,24 @@ class Controls:
         return Controls(np.array(act, int), np.array(adr, int), np.array(qadr, int), tuple(kind), int(lid), lq, lv)
 
 
+def set_protocol_fields(stepper, model: mujoco.MjModel, nworld: int, segment_steps: int, segments: int,
+                        lid_ramp_steps: int, lid_hold_damping: float) -> None:
+    """The attributes every host-driven protocol stepper (MuJoCo Warp's, the CPU's) has:
+    model, nworld, segment_steps, segments, chunk_steps, lid_ramp_steps, lid_hold_damping,
+    layout, controls, kv_max (the lid actuator's largest damping, 0 without a lid), step."""
+    from .staging import grain_layout
+
+    stepper.model = model
+    stepper.nworld = int(nworld)
+    stepper.segment_steps, stepper.segments = int(segment_steps), int(segments)
+    stepper.chunk_steps = stepper.segment_steps * stepper.segments
+    stepper.lid_ramp_steps, stepper.lid_hold_damping = int(max(1, lid_ramp_steps)), float(lid_hold_damping)
+    stepper.layout = grain_layout(model)
+    stepper.controls = c = Controls.of(model)
+    stepper.kv_max = -float(model.actuator_biasprm[c.lid_act, 2]) if c.lid_act >= 0 else 0.0
+    stepper.step = 0
+
+
 @dataclass
 class ChunkInputs:
     """Per-world inputs of one chunk (host numpy; B worlds, S shaking segments a chunk).

@@ -26,8 +26,7 @@ import numpy as np
 
 from .backend import WarpBudget, check_chunk_stats, warp_budget, _OVERFLOW_ITERATIONS
 from .checks import check_mjx_compatible
-from .staging import grain_layout
-from .stepper import STATE, ChunkInputs, Controls
+from .stepper import STATE, ChunkInputs, set_protocol_fields
 
 LID_OWNER, OTHER_OWNER = -2, -1
 """Owner codes of qpos/dof entries that belong to no grain: the lid's joint, anything else
@@ -135,16 +134,9 @@ class WarpProtocolStepper:
 
         check_mjx_compatible(model, "warp")
         self._wp, self._mjw = wp, mjw
-        self.model = model
-        self.nworld = int(nworld)
-        self.segment_steps, self.segments = int(segment_steps), int(segments)
-        self.chunk_steps = self.segment_steps * self.segments
-        self.lid_ramp_steps, self.lid_hold_damping = int(max(1, lid_ramp_steps)), float(lid_hold_damping)
-        self.layout = grain_layout(model)
-        self.controls = Controls.of(model)
+        set_protocol_fields(self, model, nworld, segment_steps, segments, lid_ramp_steps, lid_hold_damping)
         self.budget = budget or warp_budget(model, nworld, layout=self.layout)
         self.device = wp.get_device(device)
-        self.step = 0
         B, n, lay, c = self.nworld, self.layout.n, self.layout, self.controls
         with wp.ScopedDevice(self.device):
             self.m = mjw.put_model(model)
@@ -175,7 +167,6 @@ class WarpProtocolStepper:
                            "is_vz": wp.array(is_vz, dtype=int),
                            "actadr": wp.array(np.asarray(c.shake_actadr, np.int32).reshape(-1) if k else [0], dtype=int),
                            "actid": wp.array(np.asarray(c.shake_act, np.int32).reshape(-1) if k else [0], dtype=int)}
-        self.kv_max = -float(model.actuator_biasprm[c.lid_act, 2]) if c.lid_act >= 0 else 0.0
         self.use_graph = bool(graph) and self.device.is_cuda
         self._graph = None
 
