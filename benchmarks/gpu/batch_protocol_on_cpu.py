@@ -25,17 +25,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from cpu_twin import at_least_one, batch_arguments  # noqa: E402
-from dense_study import paper_spec, summarize_pack  # noqa: E402
-
-
-def batch_specs(kind: str, amplitudes: list[float], grains: int, realizations: int, preset: str) -> list:
-    """The batch's world specs with their shared timestep, in its world order."""
-    from particula_mj.sim.batch import realization_specs
-    from particula_mj.sim.mjx.units import shared_timestep
-
-    worlds = [r for a in amplitudes for r in realization_specs(paper_spec(kind, a, grains, preset=preset), realizations)]
-    return shared_timestep(worlds)
+from cpu_twin import at_least_one, batch_arguments, batch_world_specs  # noqa: E402
+from dense_study import summarize_pack  # noqa: E402
 
 
 def run_world(spec, amplitude: float, world: int, max_time: float) -> dict:
@@ -67,7 +58,7 @@ def main(argv=None) -> int:
     bad = [w for w in args.worlds if not 0 <= w < B]
     if bad:
         ap.error(f"--worlds {bad}: must be in 0..{B - 1}")
-    specs = batch_specs(args.kind, args.amplitudes, args.grains, args.realizations, args.preset)
+    specs = batch_world_specs(args)
     done = set()
     if args.out.is_file():
         done = {json.loads(line)["seed"] for line in open(args.out) if line.strip()}

@@ -16,7 +16,6 @@ same way. Only rows with status 'ok' count.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 import sys
@@ -27,14 +26,13 @@ from scipy import stats
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from dense_study import ci95  # noqa: E402
+from dense_study import ci95, read_rows  # noqa: E402
 
 
 def gpu_rows(path: Path, kind: str, amplitude: float) -> dict[int, float]:
     """{seed: interior porosity} of the 'ok' rows of one unit in a study CSV."""
-    with open(path, newline="") as f:
-        return {int(r["seed"]): float(r["porosity_interior"]) for r in csv.DictReader(f)
-                if r["kind"] == kind and math.isclose(float(r["amplitude"]), amplitude) and r["status"] == "ok"}
+    return {int(r["seed"]): float(r["porosity_interior"]) for r in read_rows(path)
+            if r["kind"] == kind and math.isclose(float(r["amplitude"]), amplitude) and r["status"] == "ok"}
 
 
 def cpu_rows(path: Path) -> dict[int, float]:

@@ -60,6 +60,18 @@ def batch_arguments(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--preset", default="balanced")
 
 
+def batch_world_specs(args) -> list:
+    """The world specs of the batch that :func:`batch_arguments` names, in its world order
+    (unit after unit, each unit's realizations in order), with the one timestep that worlds
+    drawing their own sizes share in it (``units.shared_timestep``)."""
+    from particula_mj.sim.batch import realization_specs
+    from particula_mj.sim.mjx.units import shared_timestep
+
+    return shared_timestep([r for a in args.amplitudes
+                            for r in realization_specs(paper_spec(args.kind, a, args.grains, preset=args.preset),
+                                                       args.realizations)])
+
+
 def unit_spec(args):
     """The study's spec for the unit the options name, one MuJoCo thread a pack."""
     from particula_mj import spec as S

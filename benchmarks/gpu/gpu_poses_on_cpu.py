@@ -32,23 +32,24 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from cpu_twin import batch_arguments  # noqa: E402
-from dense_study import paper_spec, summarize_pack  # noqa: E402
+from cpu_twin import batch_arguments, batch_world_specs  # noqa: E402
+from dense_study import summarize_pack  # noqa: E402
 
 
-def batch_plans(args) -> list:
-    """[(plan, index in plan, spec)] a world of the batch, in the batch's world order."""
-    from particula_mj.sim.batch import realization_specs
+def world_plans(args, worlds: list[int]) -> dict:
+    """{world: (plan, index in plan, spec)} for the given worlds of the batch, planning only
+    what they need: with ``--own-libraries`` each world alone (at the whole batch's shared
+    timestep), else each unit that holds one of them."""
     from particula_mj.sim.mjx.protocol import plan_protocol_batch
     from particula_mj.sim.mjx.units import plan_own_worlds
 
-    groups = [realization_specs(paper_spec(args.kind, a, args.grains, preset=args.preset), args.realizations)
-              for a in args.amplitudes]
+    specs = batch_world_specs(args)
     if args.own_libraries:
-        plans = plan_own_worlds([r for g in groups for r in g], args.impl)
-    else:
-        plans = [plan_protocol_batch(g, args.impl) for g in groups]
-    return [(p, j, s) for p in plans for j, s in enumerate(p.specs)]
+        plans = plan_own_worlds([specs[w] for w in worlds], args.impl)
+        return {w: (p, 0, p.specs[0]) for w, p in zip(worlds, plans)}
+    R = args.realizations
+    units = {w // R: plan_protocol_batch(specs[w // R * R:(w // R + 1) * R], args.impl) for w in worlds}
+    return {w: (units[w // R], w % R, specs[w]) for w in worlds}
 
 
 def pack_at(plan, index: int, qpos: np.ndarray):
@@ -117,10 +118,11 @@ def main(argv=None) -> int:
         ap.error(f"--worlds {bad}: must be in 0..{B - 1}")
 
     t0 = time.perf_counter()
-    entries = batch_plans(args)
+    entries = world_plans(args, worlds)
     print(f"{len(entries)} worlds planned in {time.perf_counter() - t0:.1f} s")
-    if entries[0][0].mjx_model.nq != qpos.shape[1]:
-        ap.error(f"--qpos {args.qpos}: nq {qpos.shape[1]}, the planned scene has {entries[0][0].mjx_model.nq}")
+    nq = entries[worlds[0]][0].mjx_model.nq
+    if nq != qpos.shape[1]:
+        ap.error(f"--qpos {args.qpos}: nq {qpos.shape[1]}, the planned scene has {nq}")
     with open(args.out, "a") as f:
         for w in worlds:
             plan, j, spec = entries[w]

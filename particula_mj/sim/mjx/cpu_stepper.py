@@ -84,11 +84,9 @@ class CpuProtocolStepper:
                 getattr(d, k)[:] = state[k][w]
         self.step = int(step)
 
-    def _keeps(self, k1: int, release: np.ndarray, frozen: bool, lid_start: int, owner: np.ndarray,
-               lid: np.ndarray) -> np.ndarray:
-        """Which entries (of qpos or qvel, by ``owner``) move freely after step ``k1``."""
-        if frozen:
-            return np.zeros(len(owner), bool)
+    def _keeps(self, k1: int, release: np.ndarray, lid_start: int, owner: np.ndarray, lid: np.ndarray) -> np.ndarray:
+        """Which entries (of qpos or qvel, by ``owner``) of a world that is not frozen move
+        freely after step ``k1``."""
         keep = np.ones(len(owner), bool)
         grain = owner >= 0
         keep[grain] = k1 >= release[owner[grain]]
@@ -113,6 +111,9 @@ class CpuProtocolStepper:
         for w, d in enumerate(self.data):
             release, frozen = np.asarray(inp.release[w]), bool(inp.frozen[w])
             lid_start, hold = int(inp.lid_start[w]), np.asarray(inp.hold[w], float)
+            if frozen:         # every entry is put back each step: the state is the hold pose at rest
+                d.qpos[:], d.qvel[:] = hold, 0.0
+                continue
             for j in range(self.chunk_steps):
                 step = self.step + j
                 if k:
@@ -131,8 +132,8 @@ class CpuProtocolStepper:
                 mujoco.mj_step(m, d)
                 peak_nefc[w] = max(peak_nefc[w], d.nefc)
                 peak_ncon = max(peak_ncon, d.ncon)
-                keep_q = self._keeps(step + 1, release, frozen, lid_start, self._q_owner, self._q_lid)
-                keep_v = self._keeps(step + 1, release, frozen, lid_start, self._v_owner, self._v_lid)
+                keep_q = self._keeps(step + 1, release, lid_start, self._q_owner, self._q_lid)
+                keep_v = self._keeps(step + 1, release, lid_start, self._v_owner, self._v_lid)
                 d.qpos[~keep_q] = hold[~keep_q]
                 grain_v = keep_v & (self._v_owner >= 0)
                 d.qvel[~keep_v] = 0.0
