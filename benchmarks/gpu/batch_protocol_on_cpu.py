@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -54,6 +55,8 @@ def main(argv=None) -> int:
     ap.add_argument("--jobs", type=at_least_one, default=1)
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
+    if not (args.max_time > 0 and math.isfinite(args.max_time)):
+        ap.error(f"--max-time {args.max_time}: must be a finite number of seconds > 0")
     B = len(args.amplitudes) * args.realizations
     bad = [w for w in args.worlds if not 0 <= w < B]
     if bad:
