@@ -14,7 +14,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks" / "gpu
 from dense_study import paper_spec  # noqa: E402
 
 from particula_mj.sim.batch import realization_specs  # noqa: E402
-from particula_mj.sim.mjx.protocol import DONE, finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol  # noqa: E402
+from particula_mj.sim.mjx.protocol import DONE, FREEZE_SPEED_FACTOR, REST_CHUNKS, finish_protocol_packs, new_stepper, plan_protocol_batch, run_protocol  # noqa: E402
 from particula_mj.sim.mjx.staging import grain_layout  # noqa: E402
 from particula_mj.sim.mjx.stepper import NOT_YET, ChunkInputs  # noqa: E402
 from particula_mj.sim.mjx.units import merge_plans  # noqa: E402
@@ -58,6 +58,15 @@ def test_the_whole_protocol_ends_at_rest_with_packs_that_pass_their_checks(plan)
     assert all(p.provenance["unsupported_grains"] == 0 for p in packs)
     z = np.array([p.position[:, 2] for p in packs])
     assert z.max() < plan.column_top                  # the column fell into a pack
+    # the speed trace holds what the rest rule saw: its last REST_CHUNKS entries (the
+    # settling's last chunks) below the freeze speed, faster earlier (falling grains), every chunk once
+    for w, world in enumerate(res.worlds):
+        t, fastest, mean = np.array(world["speed_trace"]).T
+        v_freeze = FREEZE_SPEED_FACTOR * plan.unit(w).opts.settle_speed
+        rule = np.minimum(fastest, mean)
+        assert np.isclose(t[-1], next(e[1] for e in world["events"] if e[0] == "done"), rtol=0, atol=1e-12)
+        assert (rule[-REST_CHUNKS:] < v_freeze).all() and rule.max() > 10 * v_freeze
+        assert np.allclose(np.diff(t), plan.opts.timestep * new_stepper(plan, "cpu").chunk_steps, rtol=1e-9, atol=0)
 
 
 def test_a_merged_batch_is_refused(plan):

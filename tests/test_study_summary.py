@@ -1,7 +1,8 @@
 """Helpers of the GPU study's rows (benchmarks/gpu/dense_study.py): the per-pack contact depths
 (``contact_depths``), which its rows and the CPU twins' carry to compare how deep each
-backend's contacts are, and how a unit's grains were drawn (``grain_draws``), which keeps a
-resumed study from mixing worlds with their own grains and worlds sharing a library."""
+backend's contacts are, how a unit's grains were drawn (``grain_draws``), which keeps a
+resumed study from mixing worlds with their own grains and worlds sharing a library, and the
+worlds' rest-rule traces as one array (``speed_traces``)."""
 
 import math
 import sys
@@ -11,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks" / "gpu"))
-from dense_study import contact_depths, grain_draws  # noqa: E402
+from dense_study import contact_depths, grain_draws, speed_traces  # noqa: E402
 
 from particula_mj.analysis.synthetic import sphere_pack  # noqa: E402
 from particula_mj.pack import CONTAINER_ID, Contacts  # noqa: E402
@@ -47,3 +48,13 @@ def test_grain_draws_tell_own_grains_from_a_shared_library():
     rows += [{"kind": "lognormal", "amplitude": "0.0", "seed": s, "library_seed": "7"} for s in ("7", "8")]
     rows += [{"kind": "monodisperse", "amplitude": "0.2", "seed": "7", "library_seed": "7"}]   # one world: either
     assert grain_draws(rows) == {("lognormal", 1.0): True, ("lognormal", 0.0): False}
+
+
+def test_speed_traces_keep_each_worlds_chunks_and_pad_the_shorter_with_nan():
+    worlds = [{"speed_trace": [(0.05, 1.0, math.inf), (0.1, 0.5, 0.25)]}, {"speed_trace": [(0.05, 2.0, math.inf)]},
+              {"speed_trace": []}]
+    out = speed_traces(worlds)
+    assert out.shape == (3, 2, 3) and out.dtype == np.float32
+    np.testing.assert_array_equal(out[0], [[0.05, 1.0, np.inf], [0.1, 0.5, 0.25]])
+    np.testing.assert_array_equal(out[1, 0], [0.05, 2.0, np.inf])
+    assert np.isnan(out[1, 1]).all() and np.isnan(out[2]).all()

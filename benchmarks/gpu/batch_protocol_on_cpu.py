@@ -41,7 +41,8 @@ def run_world(spec, amplitude: float, world: int, max_time: float) -> dict:
     pack = finish_protocol_packs(plan, res, {"stepper": "cpu (float64 mj_step)"}, strict=False)[0]
     row = {"world": world, "seed": int(spec.seed), "amplitude": amplitude, "timestep": plan.opts.timestep,
            "phase": PHASE_NAMES[res.phase[0]], "sim_time": res.sim_time, "steps": res.steps,
-           "stop": res.worlds[0].get("stop"), "wall_s": time.perf_counter() - t0, "cpu_s": time.process_time() - c0}
+           "stop": res.worlds[0].get("stop"), "wall_s": time.perf_counter() - t0, "cpu_s": time.process_time() - c0,
+           "events": res.worlds[0]["events"], "speed_trace": res.worlds[0]["speed_trace"]}
     if pack is None:
         return dict(row, status="failed", failure=res.worlds[0].get("failure"))
     return dict(row, status="ok", **summarize_pack(pack))

@@ -244,6 +244,7 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
     plan_packs = [finish_protocol_packs(p, r, {"mjx": {"impl": impl, "steps": res.steps, "merged_units": len(plans)}},
                                         strict=False) for p, r in parts]
     info["finish_s"] = time.perf_counter() - t1
+    info["speed_trace"] = speed_traces(res.worlds)
     # each spec's worlds as (plan, result, index in that plan, pack), one plan or one a world
     per_plan = len(parts) // len(specs)
     unit_worlds = [[(*parts[k], j, plan_packs[k][j]) for k in range(u * per_plan, (u + 1) * per_plan)
@@ -276,6 +277,17 @@ def run_units(specs: list, nworld: int, impl: str, max_time: float, log=print, p
         f"({res.sim_time:.2f} s), run {res.wall['run']:.1f} s (first chunk {info['first_chunk_s']:.1f} s), "
         f"{info['world_steps_per_s']:.0f} world-steps/s, peak contacts {info['peak_nacon']} of {info['naconmax']}")
     return unit_rows, packs, info, res.qpos, None
+
+
+def speed_traces(worlds: list[dict]) -> np.ndarray:
+    """(B, c, 3) float32: each world's rest-rule trace (``run_protocol``'s ``speed_trace``:
+    simulated s, fastest grain m/s, fastest window-mean m/s per chunk), NaN after it ended."""
+    c = max((len(w["speed_trace"]) for w in worlds), default=0)
+    out = np.full((len(worlds), c, 3), np.nan, np.float32)
+    for i, w in enumerate(worlds):
+        if w["speed_trace"]:
+            out[i, :len(w["speed_trace"])] = w["speed_trace"]
+    return out
 
 
 # --- the study -----------------------------------------------------------------------------
@@ -397,7 +409,7 @@ def study(out: Path, args, pool, log, pending: Pending) -> None:
                 continue
             ckpt.unlink(missing_ok=True)
             np.savez_compressed(out / "qpos" / f"{kind}_{'_'.join(f'{a:g}' for a in amps)}.npz",
-                                qpos=qpos.astype(np.float32))
+                                qpos=qpos.astype(np.float32), speed_trace=info.pop("speed_trace"))
             with open(out / "study_batches.jsonl", "a") as f:
                 f.write(json.dumps(dict(info, kind=kind, amplitudes=amps)) + "\n")
             for amp, rows_u, packs_u in zip(amps, unit_rows, packs):

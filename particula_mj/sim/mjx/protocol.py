@@ -94,7 +94,9 @@ class ProtocolResult:
         phase: (B,) final phase of each world (DONE, or FAILED / not finished).
         steps: batch steps taken; sim_time: simulated s.
         worlds: per world: phase start times (s), shaking history, stop reason, lid
-            diagnostics, failure message.
+            diagnostics, failure message; 'speed_trace': at each chunk end while the world
+            runs, (simulated s, fastest grain m/s, fastest mean speed over the rest rule's
+            window m/s) (the rest rule compares the lower of the two with the freeze speed).
         wall: seconds: 'first_chunk' (JIT and kernel builds included), 'run' (all chunks),
             'host' (the host's share: rest tests, plateau measure).
         diagnostics: peak contacts / rows, chunks.
@@ -213,7 +215,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
     lid_start = np.full(B, NOT_YET, np.int64)
     lid_force = np.zeros(B)
     quench_from = np.full(B, NOT_YET, np.int64)   # step from which the current rest phase is damped
-    worlds: list[dict] = [{"events": [], "shakes": [], "quenched": []} for _ in range(B)]
+    worlds: list[dict] = [{"events": [], "shakes": [], "quenched": [], "speed_trace": []} for _ in range(B)]
     history: list[tuple[list, list]] = [([], []) for _ in range(B)]
     speeds = np.full((B, 2), np.nan)          # fastest grain, fastest chunk-mean speed (m/s)
 
@@ -333,6 +335,7 @@ def run_protocol(stepper: ProtocolStepper, plan, *, max_time: float | None = Non
             p = phase[w]
             if p in (DONE, FAILED):
                 continue
+            worlds[w]["speed_trace"].append((now * dt, float(speeds[w, 0]), float(speeds[w, 1])))
             age = (now - t_phase[w]) * dt
             if p == POUR:
                 if now >= check_from[w]:
