@@ -55,6 +55,6 @@ def test_speed_traces_keep_each_worlds_chunks_and_pad_the_shorter_with_nan():
               {"speed_trace": []}]
     out = speed_traces(worlds)
     assert out.shape == (3, 2, 3) and out.dtype == np.float32
-    np.testing.assert_array_equal(out[0], [[0.05, 1.0, np.inf], [0.1, 0.5, 0.25]])
-    np.testing.assert_array_equal(out[1, 0], [0.05, 2.0, np.inf])
+    np.testing.assert_array_equal(out[0], np.float32([[0.05, 1.0, np.inf], [0.1, 0.5, 0.25]]))
+    np.testing.assert_array_equal(out[1, 0], np.float32([0.05, 2.0, np.inf]))
     assert np.isnan(out[1, 1]).all() and np.isnan(out[2]).all()
