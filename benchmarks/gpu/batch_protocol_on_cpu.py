@@ -40,6 +40,7 @@ def run_world(spec, amplitude: float, world: int, max_time: float) -> dict:
     res = run_protocol(new_stepper(plan, "cpu"), plan, max_time=max_time)
     pack = finish_protocol_packs(plan, res, {"stepper": "cpu (float64 mj_step)"}, strict=False)[0]
     row = {"world": world, "seed": int(spec.seed), "amplitude": amplitude, "timestep": plan.opts.timestep,
+           "iterations": plan.opts.iterations,
            "phase": PHASE_NAMES[res.phase[0]], "sim_time": res.sim_time, "steps": res.steps,
            "stop": res.worlds[0].get("stop"), "wall_s": time.perf_counter() - t0, "cpu_s": time.process_time() - c0,
            "events": res.worlds[0]["events"], "speed_trace": res.worlds[0]["speed_trace"]}

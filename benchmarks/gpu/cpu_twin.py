@@ -18,6 +18,7 @@ import os
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import replace
 from functools import partial
 from pathlib import Path
 
@@ -58,18 +59,24 @@ def batch_arguments(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--grains", type=at_least_one, default=2500)
     ap.add_argument("--realizations", type=at_least_one, default=8)
     ap.add_argument("--preset", default="balanced")
+    ap.add_argument("--iterations", type=at_least_one, default=None,
+                    help="the solver's iteration cap instead of the preset's (the study's batches: the preset's)")
 
 
 def batch_world_specs(args) -> list:
     """The world specs of the batch that :func:`batch_arguments` names, in its world order
     (unit after unit, each unit's realizations in order), with the one timestep that worlds
-    drawing their own sizes share in it (``units.shared_timestep``)."""
+    drawing their own sizes share in it (``units.shared_timestep``) and ``--iterations`` if
+    given (the same worlds and timestep, another solver cap)."""
     from particula_mj.sim.batch import realization_specs
     from particula_mj.sim.mjx.units import shared_timestep
 
-    return shared_timestep([r for a in args.amplitudes
-                            for r in realization_specs(paper_spec(args.kind, a, args.grains, preset=args.preset),
-                                                       args.realizations)])
+    specs = shared_timestep([r for a in args.amplitudes
+                             for r in realization_specs(paper_spec(args.kind, a, args.grains, preset=args.preset),
+                                                        args.realizations)])
+    if getattr(args, "iterations", None) is None:
+        return specs
+    return [replace(s, solver=replace(s.solver, iterations=args.iterations)) for s in specs]
 
 
 def unit_spec(args):
