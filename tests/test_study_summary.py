@@ -58,3 +58,29 @@ def test_speed_traces_keep_each_worlds_chunks_and_pad_the_shorter_with_nan():
     np.testing.assert_array_equal(out[0], np.float32([[0.05, 1.0, np.inf], [0.1, 0.5, 0.25]]))
     np.testing.assert_array_equal(out[1, 0], np.float32([0.05, 2.0, np.inf]))
     assert np.isnan(out[1, 1]).all() and np.isnan(out[2]).all()
+
+
+def test_a_study_refuses_to_resume_a_csv_made_with_another_iteration_cap(tmp_path):
+    import subprocess
+
+    csv_path = tmp_path / "study.csv"
+    csv_path.write_text("kind,amplitude,grains,world,seed,library_seed,batch,preset,timestep,iterations,status\n"
+                        "lognormal,0.0,30,0,1,1,2,balanced,0.0005,50,ok\n")
+    script = Path(__file__).resolve().parents[1] / "benchmarks" / "gpu" / "dense_study.py"
+    run = subprocess.run([sys.executable, str(script), "--study", "--quick", "--impl", "jax", "--preset", "balanced",
+                          "--out", str(tmp_path / "out"), "--resume", str(csv_path), "--iterations", "200",
+                          "--budget-s", "60", "--workers", "1"], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 2
+    assert run.stderr.strip().splitlines() == [f"dense_study.py: --resume {csv_path}: has rows with solver iterations "
+                                               "[50], not this run's 200; resume a CSV made with the same cap"]
+    assert not (tmp_path / "out" / "study.csv").exists()
+
+
+def test_the_papers_spec_takes_another_iteration_cap():
+    from dense_study import paper_spec
+
+    from particula_mj.plan.presets import PRESETS
+
+    assert paper_spec("lognormal", 0.2, 30, preset="balanced").solver.iterations is None   # the preset's
+    assert PRESETS["balanced"].iterations == 50
+    assert paper_spec("lognormal", 0.2, 30, preset="balanced", iterations=200).solver.iterations == 200

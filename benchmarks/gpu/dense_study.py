@@ -51,6 +51,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from particula_mj import spec as S  # noqa: E402
+from particula_mj.plan.presets import PRESETS  # noqa: E402
 
 AMPLITUDES = (0.0, 0.2, 0.4, 1.0, 0.1, 0.3, 0.6, 0.8)
 """Study amplitudes in the order they are run (the curve's shape first, then the rest)."""
@@ -73,8 +74,9 @@ FIELDS = ("kind", "amplitude", "grains", "world", "seed", "library_seed", "batch
 
 
 def paper_spec(kind: str, amplitude: float, n: int, *, preset: str, protocol: str = "dense", seed: int = 2019,
-               shape: str = "perlin") -> S.PackSpec:
-    """The paper's pack: frictionless grains, dense (or compacted), in an auto-sized box."""
+               shape: str = "perlin", iterations: int | None = None) -> S.PackSpec:
+    """The paper's pack: frictionless grains, dense (or compacted), in an auto-sized box;
+    ``iterations``: the solver's iteration cap instead of the preset's."""
     size = S.SizeDistribution(kind="constant", diameter=D) if kind == "monodisperse" else \
         S.SizeDistribution(kind="lognormal", **LOGNORMAL)
     grain = S.GrainShape(kind="perlin", amplitude=amplitude, frequency=3.0, octaves=3, lacunarity=0.5,
@@ -84,7 +86,7 @@ def paper_spec(kind: str, amplitude: float, n: int, *, preset: str, protocol: st
                       layers=(S.Layer(groups=(group,), rest_time=0.1),),
                       shaking=S.Shaking(translational=True, rotational=True, amplitude=0.0002, rotation=0.0002),
                       lid=S.Lid(pressure=1000.0),
-                      solver=S.SolverSettings(preset=preset),
+                      solver=S.SolverSettings(preset=preset, iterations=iterations),
                       container=S.Container(kind="box", size=(1.0, 1.0, 1.0), auto_size=True, friction=0.0))
 
 
@@ -369,6 +371,11 @@ def study(out: Path, args, pool, log, pending: Pending) -> None:
         if other:
             refuse(f"--resume {args.resume}: has rows of (grains, preset) {sorted(other)}, "
                    f"not this run's ({args.grains}, {args.preset!r})")
+        cap = args.iterations or PRESETS[args.preset].iterations
+        caps = sorted({int(r["iterations"]) for r in rows} - {cap})
+        if caps:
+            refuse(f"--resume {args.resume}: has rows with solver iterations {caps}, not this run's {cap}; "
+                   "resume a CSV made with the same cap")
         mixed = sorted(unit for unit, own in grain_draws(rows).items() if own != args.own_libraries)
         if mixed:
             have = "their own" if not args.own_libraries else "their unit's first seed's"
@@ -385,9 +392,9 @@ def study(out: Path, args, pool, log, pending: Pending) -> None:
             if left < args.min_batch_s:
                 log(f"  skip {kind} {amps}: {left:.0f} s left (run again to resume)")
                 continue
-            specs = [paper_spec(kind, a, args.grains, preset=args.preset) for a in amps]
+            specs = [paper_spec(kind, a, args.grains, preset=args.preset, iterations=args.iterations) for a in amps]
             ckpt = out / (f"checkpoint_{kind}_{'_'.join(f'{a:g}' for a in amps)}_{args.realizations}_{args.preset}"
-                          f"{'_own' if args.own_libraries else ''}.pkl")
+                          f"{'_own' if args.own_libraries else ''}{f'_it{args.iterations}' if args.iterations else ''}.pkl")
             resume = pickle.loads(ckpt.read_bytes()) if ckpt.is_file() else None
             if resume is not None:
                 log(f"  {kind} {amps}: resuming from {resume['step']} steps")
@@ -634,6 +641,8 @@ def main(argv=None) -> None:
     ap.add_argument("--amplitudes", type=float, nargs="*", default=list(AMPLITUDES))
     ap.add_argument("--kinds", nargs="*", default=list(KINDS))
     ap.add_argument("--preset", default="fast")
+    ap.add_argument("--iterations", type=int, default=None,
+                    help="the study's solver iteration cap instead of the preset's (its rows record it)")
     ap.add_argument("--max-time", type=float, default=15.0, help="simulated seconds before a batch stops")
     ap.add_argument("--impl", default=None)
     ap.add_argument("--workers", type=int, default=15, help="summary / CPU-pack processes")
@@ -641,6 +650,8 @@ def main(argv=None) -> None:
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args(argv)
     args.impl = args.impl or default_impl()
+    if args.iterations is not None and args.iterations < 1:
+        ap.error(f"--iterations {args.iterations}: must be an integer >= 1")
     if args.own_libraries and args.impl != "warp":
         ap.error(f"--own-libraries needs --impl warp (a merged batch), not {args.impl!r}")
     if args.quick:
