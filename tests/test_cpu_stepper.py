@@ -60,13 +60,14 @@ def test_the_whole_protocol_ends_at_rest_with_packs_that_pass_their_checks(plan)
     assert z.max() < plan.column_top                  # the column fell into a pack
     # the speed trace holds what the rest rule saw: its last REST_CHUNKS entries (the
     # settling's last chunks) below the freeze speed, faster earlier (falling grains), every chunk once
+    chunk_s = plan.opts.timestep * new_stepper(plan, "cpu").chunk_steps
     for w, world in enumerate(res.worlds):
         t, fastest, mean = np.array(world["speed_trace"]).T
         v_freeze = FREEZE_SPEED_FACTOR * plan.unit(w).opts.settle_speed
         rule = np.minimum(fastest, mean)
         assert np.isclose(t[-1], next(e[1] for e in world["events"] if e[0] == "done"), rtol=0, atol=1e-12)
         assert (rule[-REST_CHUNKS:] < v_freeze).all() and rule.max() > 10 * v_freeze
-        assert np.allclose(np.diff(t), plan.opts.timestep * new_stepper(plan, "cpu").chunk_steps, rtol=1e-9, atol=0)
+        assert np.allclose(np.diff(t), chunk_s, rtol=1e-9, atol=0)
 
 
 def test_a_merged_batch_is_refused(plan):

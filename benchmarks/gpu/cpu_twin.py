@@ -18,7 +18,6 @@ import os
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import replace
 from functools import partial
 from pathlib import Path
 
@@ -71,12 +70,10 @@ def batch_world_specs(args) -> list:
     from particula_mj.sim.batch import realization_specs
     from particula_mj.sim.mjx.units import shared_timestep
 
-    specs = shared_timestep([r for a in args.amplitudes
-                             for r in realization_specs(paper_spec(args.kind, a, args.grains, preset=args.preset),
-                                                        args.realizations)])
-    if getattr(args, "iterations", None) is None:
-        return specs
-    return [replace(s, solver=replace(s.solver, iterations=args.iterations)) for s in specs]
+    iterations = getattr(args, "iterations", None)
+    return shared_timestep([r for a in args.amplitudes
+                            for r in realization_specs(paper_spec(args.kind, a, args.grains, preset=args.preset,
+                                                                  iterations=iterations), args.realizations)])
 
 
 def unit_spec(args):

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -44,19 +45,17 @@ def fastest_grains(model, data, layout, k: int = TOP) -> list[dict]:
     """The k fastest grains now: id, speed m/s, angular speed rad/s, bounding radius over the
     median grain's, number of contacts, whether one is with a body that is no grain."""
     v, w = grain_speeds(data, layout)
-    grain_of = {int(b): i for i, b in enumerate(layout.body)}
+    bodies = model.geom_bodyid[data.contact.geom[:data.ncon]]          # (ncon, 2) the contacts' bodies
+    is_grain = np.isin(bodies, layout.body)
     median_r = float(np.median(layout.rbound))
     out = []
     for g in np.argsort(v)[::-1][:k]:
-        body = int(layout.body[g])
-        partners = []
-        for c in data.contact[:data.ncon]:
-            b1, b2 = int(model.geom_bodyid[c.geom1]), int(model.geom_bodyid[c.geom2])
-            if body in (b1, b2):
-                partners.append(grain_of.get(b2 if b1 == body else b1, -1))
+        mine = bodies == layout.body[g]                                 # (ncon, 2)
+        touching = mine.any(axis=1)
+        other_is_grain = np.where(mine[:, 0], is_grain[:, 1], is_grain[:, 0])[touching]
         out.append({"id": int(g), "speed": float(v[g]), "angular_speed": float(w[g]),
-                    "r_over_median": float(layout.rbound[g] / median_r), "contacts": len(partners),
-                    "touches_container": -1 in partners})
+                    "r_over_median": float(layout.rbound[g] / median_r), "contacts": int(touching.sum()),
+                    "touches_container": bool((~other_is_grain).any())})
     return out
 
 
@@ -109,10 +108,10 @@ def main(argv=None) -> int:
     specs = batch_world_specs(args)
     if not 0 <= args.world < len(specs):
         ap.error(f"--world {args.world}: must be in 0..{len(specs) - 1}")
-    if not 0 <= args.since < args.until:
-        ap.error(f"--since {args.since}, --until {args.until}: need 0 <= since < until")
-    if not args.seconds > 0:
-        ap.error(f"--seconds {args.seconds}: must be > 0")
+    if not (0 <= args.since < args.until and math.isfinite(args.until)):
+        ap.error(f"--since {args.since}, --until {args.until}: need 0 <= since < until, finite")
+    if not (args.seconds > 0 and math.isfinite(args.seconds)):
+        ap.error(f"--seconds {args.seconds}: must be a finite number of seconds > 0")
 
     from particula_mj.sim.mjx.protocol import PHASE_NAMES, new_stepper, plan_protocol_batch, run_protocol
 
