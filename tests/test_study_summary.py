@@ -84,3 +84,36 @@ def test_the_papers_spec_takes_another_iteration_cap():
     assert paper_spec("lognormal", 0.2, 30, preset="balanced").solver.iterations is None   # the preset's
     assert PRESETS["balanced"].iterations == 50
     assert paper_spec("lognormal", 0.2, 30, preset="balanced", iterations=200).solver.iterations == 200
+
+
+def test_a_cpu_twin_takes_the_cap_and_records_each_rest_phase_and_rattle(monkeypatch):
+    import argparse
+
+    import particula_mj.sim.protocol as protocol
+    from particula_mj.sim.settle import warn_if_violent_rattle
+
+    from cpu_twin import unit_spec
+    from dense_study import cpu_pack, rest_phases
+
+    args = argparse.Namespace(kind="lognormal", amplitude=1.0, grains=40, preset="fast", iterations=80)
+    spec = unit_spec(args)
+    assert spec.solver.iterations == 80 and spec.solver.threads == 1
+    assert unit_spec(argparse.Namespace(**{**vars(args), "iterations": None})).solver.iterations is None
+    build = protocol.build_pack
+
+    def build_with_a_rattle(spec):
+        warn_if_violent_rattle("layer 'x'", 0.001, 0.5, 0.003)        # 167 settle speeds: warns
+        warn_if_violent_rattle("layer 'y'", 0.001, 0.05, 0.003)       # 17: does not
+        return build(spec)
+
+    monkeypatch.setattr(protocol, "build_pack", build_with_a_rattle)
+    row = cpu_pack(spec)
+    assert row["status"] == "ok" and row["steps"] > 0
+    assert row["rattles"] == ["layer 'x'"]
+    names = [p[0] for p in row["rest_phases"]]
+    assert names == ["layer 0", "settling after shaking"]
+    assert all(t > 0 and v >= 0 for _, t, v, _ in row["rest_phases"])
+    layers = [{"time": 1.5, "max_speed": 0.2, "quenched_after": 2.0, "release_time": 1.0},
+              {"protocol_shake": {"time": 1.0, "settle": {"time": 0.4, "max_speed": 0.01, "quenched_after": None}}},
+              {"press": {"force": 1.0}}]
+    assert rest_phases(layers) == [("layer 0", 1.5, 0.2, 2.0), ("settling after shaking", 0.4, 0.01, None)]

@@ -80,7 +80,8 @@ def unit_spec(args):
     """The study's spec for the unit the options name, one MuJoCo thread a pack."""
     from particula_mj import spec as S
 
-    spec = paper_spec(args.kind, args.amplitude, args.grains, preset=args.preset)
+    spec = paper_spec(args.kind, args.amplitude, args.grains, preset=args.preset,
+                      iterations=getattr(args, "iterations", None))
     return S.replace(spec, solver=S.replace(spec.solver, threads=1))
 
 
@@ -115,6 +116,8 @@ def main(argv=None) -> None:
                          "of it, so the plateau rule cannot stop it sooner); default: the spec's plateau rule")
     ap.add_argument("--freeze-depth", type=float, default=None,
                     help="solver.freeze_depth, mean diameters (0: no burial freezing in the pour, as in the GPU batch)")
+    ap.add_argument("--iterations", type=at_least_one, default=None,
+                    help="the solver's iteration cap instead of the preset's")
     args = ap.parse_args(argv)
 
     from particula_mj import spec as S
@@ -132,7 +135,8 @@ def main(argv=None) -> None:
     except SpecError as e:                      # a bad option value: one line, exit 2
         ap.exit(2, f"cpu_twin: {e}\n")
     for row in build_pending(args, spec, cpu_pack, quench_after=spec.solver.quench_after,
-                             shake_seconds=args.shake_seconds, freeze_depth=spec.solver.freeze_depth):
+                             shake_seconds=args.shake_seconds, freeze_depth=spec.solver.freeze_depth,
+                             iterations=spec.solver.iterations):
         print(f"seed {row['seed']}: {row['status']} porosity {row.get('porosity_interior', float('nan')):.4f} "
               f"CPU {row['cpu_s']:.0f} s, simulated {row.get('sim_time') or float('nan'):.2f} s", flush=True)
     rows = [json.loads(line) for line in args.out.read_text().splitlines() if line.strip()]

@@ -41,6 +41,7 @@ import os
 import pickle
 import sys
 import time
+import warnings
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
@@ -457,17 +458,33 @@ def cpu_pack(spec, save_dir: Path | None = None) -> dict:
     from particula_mj.sim.protocol import build_pack
 
     t, c = time.perf_counter(), time.process_time()
-    try:
-        pack = build_pack(spec)
-    except Exception as e:  # noqa: BLE001 - reported as a failed realization
-        return {"seed": spec.seed, "status": type(e).__name__, "failure": str(e)[:300], "wall_s": time.perf_counter() - t,
-                "cpu_s": time.process_time() - c}
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            pack = build_pack(spec)
+        except Exception as e:  # noqa: BLE001 - reported as a failed realization
+            return {"seed": spec.seed, "status": type(e).__name__, "failure": str(e)[:300],
+                    "wall_s": time.perf_counter() - t, "cpu_s": time.process_time() - c}
     if save_dir is not None:
         pack.save(Path(save_dir) / f"seed_{spec.seed}.h5")
     row = summarize_pack(pack)
     row.update(seed=spec.seed, status="ok", wall_s=time.perf_counter() - t, cpu_s=time.process_time() - c,
-               sim_time=pack.provenance.get("simulated_time"))
+               sim_time=pack.provenance.get("simulated_time"), steps=pack.provenance.get("steps"),
+               rest_phases=rest_phases(pack.provenance.get("layers", [])),
+               rattles=[str(w.message).split(":")[0] for w in caught if "in place" in str(w.message)])
     return row
+
+
+def rest_phases(layers: list) -> list:
+    """Each rest phase of a CPU pack's ``provenance['layers']``: (name, simulated s it took,
+    fastest grain at its end m/s, when it was damped s or None)."""
+    out = []
+    for k, layer in enumerate(layers):
+        settle = layer.get("protocol_shake", {}).get("settle") if "protocol_shake" in layer else layer
+        if settle and "max_speed" in settle:
+            name = "settling after shaking" if "protocol_shake" in layer else f"layer {k}"
+            out.append((name, settle.get("time"), settle.get("max_speed"), settle.get("quenched_after")))
+    return out
 
 
 def check(out: Path, args, pool, log):

@@ -5,11 +5,14 @@
 #   bash benchmarks/gpu/study_detached.sh poll WAIT_S    # wait up to WAIT_S for it to end; copy results
 #                                                        # (and the batches' final poses, qpos/) to $OUT
 # The run works in /tmp/study; its log is /tmp/study/nohup.txt (Warp's module lines left out here).
+# A fresh machine resumes a batch stopped by the deadline from its checkpoint: poll copies
+# checkpoint_*.pkl to $OUT; put it in .study_state/ (git-ignored) and carry that folder.
 set -u
 mode=$1; shift
 mkdir -p /tmp/study
 copy() {
-  for f in /tmp/study/study.csv /tmp/study/study.txt /tmp/study/study_batches.jsonl /tmp/study/log.txt; do
+  for f in /tmp/study/study.csv /tmp/study/study.txt /tmp/study/study_batches.jsonl /tmp/study/log.txt \
+           /tmp/study/checkpoint_*.pkl; do
     [ -f "$f" ] && cp "$f" "${OUT:-/tmp}"/
   done
   grep -v '^Module ' /tmp/study/nohup.txt > "${OUT:-/tmp}"/nohup.txt 2>/dev/null
@@ -21,6 +24,7 @@ copy() {
 }
 if [ "$mode" = start ]; then
   budget=$1; shift
+  if [ -d .study_state ] && [ ! -f /tmp/study/log.txt ]; then cp .study_state/* /tmp/study/ 2>/dev/null; fi
   PYTHONPATH=/tmp/site:$PWD setsid nohup python3 benchmarks/gpu/dense_study.py --study --out /tmp/study \
       --budget-s "$budget" "$@" > /tmp/study/nohup.txt 2>&1 < /dev/null &
   echo $! > /tmp/study/pid
