@@ -408,18 +408,22 @@ what has been run). Run so far (one H200 each time, 2026-12-21): amplitudes 0, 0
 1.0 of both kinds and 0.6 of the monodisperse one, 8 realizations each; 71 of the 72 packs at
 rest (monodisperse within a 9 s cap, log-normal within 10 s). Every world of a batch has the
 grains (shapes and, for the log-normal kind, sizes) of the batch's first seed, so the intervals
-leave out the draw of the grain population (docs/validation.md). Amplitudes 0.1, 0.3 and 0.8,
-and 0.6 of the log-normal kind, are not run yet. The sections below run the sweep itself on
-this machine's CPU."""),
+leave out the draw of the grain population (docs/validation.md). The log-normal kind ran again
+with each world's own sizes and shapes (`dense_study.py --own-libraries`, amplitudes 0, 0.2, 0.4
+and 1.0, 8 realizations each, all at rest; one H100 on 2026-12-23 and one H200 on 2026-12-24;
+`benchmarks/gpu/results/study_own_libraries.csv`, the dashed series). Amplitudes 0.1, 0.3 and
+0.8, and 0.6 of the log-normal kind, are not run yet. The sections below run the sweep itself
+on this machine's CPU."""),
     ("code", """\
 import csv
 
 from scipy import stats
 
 # the repository: above this folder, or where an editable install of the package lives
-found = [p / "benchmarks" / "gpu" / "results" / "study.csv"
-         for p in (Path.cwd(), *Path.cwd().parents, Path(pmj.__file__).resolve().parents[1])]
-found = [f for f in found if f.is_file()]
+RESULTS = [p / "benchmarks" / "gpu" / "results"
+           for p in (Path.cwd(), *Path.cwd().parents, Path(pmj.__file__).resolve().parents[1])]
+found = [r / "study.csv" for r in RESULTS if (r / "study.csv").is_file()]
+found_own = [r / "study_own_libraries.csv" for r in RESULTS if (r / "study_own_libraries.csv").is_file()]
 PAPER_GPU = {"monodisperse": (0.36, 0.28), "lognormal": (0.32, 0.24)}  # amplitude 0 and 1.0 (docs/references.md)
 
 
@@ -429,27 +433,37 @@ def ci95(x):
     return x.mean(), half
 
 
-def plot_study(rows):
+def series(rows, kind, label):
+    # print one kind's rows amplitude by amplitude; return amplitudes, means and CI half-widths
+    amps, means, cis = [], [], []
+    for a in sorted({float(r["amplitude"]) for r in rows if r["kind"] == kind}):
+        sel = [r for r in rows if r["kind"] == kind and float(r["amplitude"]) == a]
+        ok = [r for r in sel if r["status"] == "ok" and r["porosity_interior"] not in ("", "nan")]
+        if not ok:
+            continue
+        m, c = ci95([float(r["porosity_interior"]) for r in ok])
+        b, bc = ci95([float(r["porosity_bulk"]) for r in ok])
+        z, zc = ci95([float(r["coordination"]) for r in ok])
+        print(f"{label:22s} {a:9.2f} {len(ok):3d}/{len(sel):<3d}  {m:.4f} +- {c:.4f}           "
+              f"{b:.4f} +- {bc:.4f}  {z:.2f} +- {zc:.2f}")
+        amps.append(a), means.append(m), cis.append(c)
+    return amps, means, cis
+
+
+def plot_study(rows, own_rows=()):
     fig, ax = plt.subplots(figsize=(6.4, 5.0))
-    print(f"{'size':13s} {'amplitude':>9s} {'ok/run':>7s}  interior porosity (95% CI)  bulk porosity     coordination")
+    print(f"{'size':22s} {'amplitude':>9s} {'ok/run':>7s}  interior porosity (95% CI)  bulk porosity     coordination")
     for kind, color in (("monodisperse", "tab:blue"), ("lognormal", "tab:orange")):
-        amps, means, cis = [], [], []
-        for a in sorted({float(r["amplitude"]) for r in rows if r["kind"] == kind}):
-            sel = [r for r in rows if r["kind"] == kind and float(r["amplitude"]) == a]
-            ok = [r for r in sel if r["status"] == "ok" and r["porosity_interior"] not in ("", "nan")]
-            if not ok:
-                continue
-            m, c = ci95([float(r["porosity_interior"]) for r in ok])
-            b, bc = ci95([float(r["porosity_bulk"]) for r in ok])
-            z, zc = ci95([float(r["coordination"]) for r in ok])
-            print(f"{kind:13s} {a:9.2f} {len(ok):3d}/{len(sel):<3d}  {m:.4f} +- {c:.4f}           "
-                  f"{b:.4f} +- {bc:.4f}  {z:.2f} +- {zc:.2f}")
-            amps.append(a), means.append(m), cis.append(c)
+        amps, means, cis = series(rows, kind, kind)
         if amps:
             ax.errorbar(amps, means, yerr=np.nan_to_num(cis), marker="o", capsize=3, color=color,
                         label=f"{kind}: this package (2500 grains, mean and 95% CI)")
         ax.plot([0.0, 1.0], PAPER_GPU[kind], linestyle="none", marker="s", markersize=9, markerfacecolor="none",
                 color=color, label=f"{kind}: Al Ibrahim et al. 2019 (2500 grains, one pack)")
+    amps, means, cis = series(own_rows, "lognormal", "lognormal, own grains")
+    if amps:                              # each world its own sizes and shapes; drawn a little to the right
+        ax.errorbar(np.add(amps, 0.015), means, yerr=np.nan_to_num(cis), marker="D", capsize=3, color="tab:red",
+                    linestyle="--", label="lognormal: this package, each world its own grains")
     ax.set_xlabel("Perlin amplitude")
     ax.set_ylabel("interior porosity")
     ax.set_title("dense frictionless packs, 2500 grains (GPU study)")
@@ -461,7 +475,7 @@ def plot_study(rows):
 
 
 if found:
-    plot_study(list(csv.DictReader(open(found[0]))))
+    plot_study(list(csv.DictReader(open(found[0]))), list(csv.DictReader(open(found_own[0]))) if found_own else [])
 else:
     print("benchmarks/gpu/results/study.csv is not there yet: the full-size GPU study has not been run "
           "(benchmarks/RESULTS.md, 'The headline study on one GPU', says what remains)")"""),
