@@ -6,7 +6,8 @@ each GPU file: the pairs by seed, each side's mean with its 95 % interval (Stude
 difference of the means (Welch's t test), the mean paired difference GPU - CPU (paired t
 test, seeds present on both sides), and the ratio of the one-pack standard deviations (F test,
 two-sided). With several GPU files, each later one is then compared with the first in the
-same way. Only rows with status 'ok' count.
+same way, and each later CPU file with the first CPU file (``this`` - ``first``, e.g. another
+solver cap against the preset's). Only rows with status 'ok' count.
 
     python benchmarks/gpu/compare_backends.py --kind lognormal --amplitude 1.0 \\
         --gpu benchmarks/gpu/results/study.csv benchmarks/gpu/results/study_own_libraries.csv \\
@@ -58,47 +59,59 @@ def compare(gpu: dict[int, float], cpu: dict[int, float]) -> dict:
     return out
 
 
+def print_pairs(title: str, a_name: str, b_name: str, r: dict) -> None:
+    """One comparison (:func:`compare`) as a Markdown table of the pairs and three summary lines."""
+    print(f"\n{title}")
+    print(f"| seed | {a_name} | {b_name} | {a_name} - {b_name} |\n|---:|---:|---:|---:|")
+    for s, a, b in r["pairs"]:
+        print(f"| {s} | {a:.5f} | {b:.5f} | {a - b:+.5f} |")
+    (gm, gh, gn), (cm, ch, cn), (dm, dh, dn) = r["gpu"], r["cpu"], r["paired"]
+    print(f"{a_name} {gm:.4f} +- {gh:.4f} ({gn}); {b_name} {cm:.4f} +- {ch:.4f} ({cn}); "
+          f"difference {gm - cm:+.4f}, Welch p = {r['welch_p']:.3g}")
+    positive = int((np.array([a - b for _, a, b in r["pairs"]]) > 0).sum())
+    print(f"paired by seed: {dm:+.4f} +- {dh:.4f} ({dn} pairs, {positive} positive), p = {r['paired_p']:.3g}")
+    if "sd" in r:
+        print(f"one pack's SD: {a_name} {r['sd'][0]:.4f}, {b_name} {r['sd'][1]:.4f}, F test p = {r['f_p']:.3g}")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--kind", required=True, choices=("monodisperse", "lognormal"))
     ap.add_argument("--amplitude", type=float, required=True)
     ap.add_argument("--gpu", type=Path, nargs="+", required=True, help="study CSVs")
-    ap.add_argument("--cpu", type=Path, required=True, help="cpu_twin.py JSON lines")
+    ap.add_argument("--cpu", type=Path, nargs="+", required=True,
+                    help="cpu_twin.py JSON lines; each later file is also compared with the first (e.g. another "
+                         "solver cap against the preset's)")
     args = ap.parse_args(argv)
-    for p in [*args.gpu, args.cpu]:
+    for p in [*args.gpu, *args.cpu]:
         if not p.is_file():
             ap.error(f"{p}: no such file")
-    cpu = cpu_rows(args.cpu)
-    if len(cpu) == 0:
-        ap.error(f"{args.cpu}: no 'ok' rows")
-    print(f"{args.kind} amplitude {args.amplitude:g}; CPU: {args.cpu} ({len(cpu)} packs)")
-    for path in args.gpu:
-        gpu = gpu_rows(path, args.kind, args.amplitude)
-        if len(gpu) == 0:
-            print(f"\n{path}: no 'ok' rows of this unit")
-            continue
-        r = compare(gpu, cpu)
-        print(f"\nGPU: {path} ({len(gpu)} packs)")
-        print("| seed | GPU | CPU | GPU - CPU |\n|---:|---:|---:|---:|")
-        for s, a, b in r["pairs"]:
-            print(f"| {s} | {a:.5f} | {b:.5f} | {a - b:+.5f} |")
-        (gm, gh, gn), (cm, ch, cn), (dm, dh, dn) = r["gpu"], r["cpu"], r["paired"]
-        print(f"GPU {gm:.4f} +- {gh:.4f} ({gn}); CPU {cm:.4f} +- {ch:.4f} ({cn}); "
-              f"difference {gm - cm:+.4f}, Welch p = {r['welch_p']:.3g}")
-        print(f"paired by seed: {dm:+.4f} +- {dh:.4f} ({dn} pairs, {int((np.array([a - b for _, a, b in r['pairs']]) > 0).sum())} "
-              f"positive), p = {r['paired_p']:.3g}")
-        if "sd" in r:
-            print(f"one pack's SD: GPU {r['sd'][0]:.4f}, CPU {r['sd'][1]:.4f}, F test p = {r['f_p']:.3g}")
+    cpus = {}
+    for path in args.cpu:
+        cpus[path] = cpu_rows(path)
+        if len(cpus[path]) == 0:
+            ap.error(f"{path}: no 'ok' rows")
+    for path, cpu in cpus.items():
+        print(f"{args.kind} amplitude {args.amplitude:g}; CPU: {path} ({len(cpu)} packs)")
+        for gpath in args.gpu:
+            gpu = gpu_rows(gpath, args.kind, args.amplitude)
+            if len(gpu) == 0:
+                print(f"\n{gpath}: no 'ok' rows of this unit")
+                continue
+            print_pairs(f"GPU: {gpath} ({len(gpu)} packs)", "GPU", "CPU", compare(gpu, cpu))
+        print()
     first = gpu_rows(args.gpu[0], args.kind, args.amplitude)
     for path in args.gpu[1:]:                 # the GPU runs against the first (e.g. shared against own grains)
         other = gpu_rows(path, args.kind, args.amplitude)
         if len(first) > 1 and len(other) > 1:
             r = compare(other, first)
-            print(f"\n{path} against {args.gpu[0]}: {r['gpu'][0] - r['cpu'][0]:+.4f} (Welch p = {r['welch_p']:.3g}); "
+            print(f"{path} against {args.gpu[0]}: {r['gpu'][0] - r['cpu'][0]:+.4f} (Welch p = {r['welch_p']:.3g}); "
                   f"paired by seed {r['paired'][0]:+.4f} +- {r['paired'][1]:.4f} (p = {r['paired_p']:.3g}); "
                   f"SD {r['sd'][0]:.4f} against {r['sd'][1]:.4f} (F test p = {r['f_p']:.3g})")
+    base = args.cpu[0]
+    for path in args.cpu[1:]:                 # the CPU runs against the first (e.g. CG cap 200 against 50)
+        print_pairs(f"CPU: {path} against {base}", "this", "first", compare(cpus[path], cpus[base]))
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main())
