@@ -11,8 +11,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks" / "gpu
 from compare_backends import compare, main  # noqa: E402
 
 
-def write_twins(path, values, failed_seed=None):
-    rows = [{"seed": s, "status": "ok", "porosity_interior": v} for s, v in values.items()]
+def write_twins(path, values, failed_seed=None, cpu_s=100.0):
+    rows = [{"seed": s, "status": "ok", "porosity_interior": v, "cpu_s": cpu_s} for s, v in values.items()]
     if failed_seed is not None:
         rows.append({"seed": failed_seed, "status": "LayerNotSettled"})
     path.write_text("".join(json.dumps(r) + "\n" for r in rows))
@@ -50,3 +50,22 @@ def test_a_missing_cpu_file_is_one_line_and_exit_2(tmp_path, capsys):
     with pytest.raises(SystemExit) as e:
         main(["--kind", "lognormal", "--amplitude", "1", "--gpu", str(gpu), "--cpu", str(tmp_path / "none.jsonl")])
     assert e.value.code == 2 and "none.jsonl: no such file" in capsys.readouterr().err
+
+
+def test_a_second_cpu_run_reports_its_cost_seed_by_seed(tmp_path, capsys):
+    gpu = tmp_path / "study.csv"
+    gpu.write_text("kind,amplitude,seed,status,porosity_interior\nlognormal,1.0,1,ok,0.275\n")
+    cap50, cap200 = tmp_path / "cap50.jsonl", tmp_path / "cap200.jsonl"
+    cap50.write_text("".join(json.dumps(r) + "\n" for r in [
+        {"seed": 1, "status": "ok", "porosity_interior": 0.270, "cpu_s": 100.0, "steps": 1000, "rattles": ["pour"]},
+        {"seed": 2, "status": "ok", "porosity_interior": 0.268, "cpu_s": 200.0},    # an older row: no steps
+        {"seed": 3, "status": "ok", "porosity_interior": 0.266, "cpu_s": 100.0}]))
+    cap200.write_text("".join(json.dumps(r) + "\n" for r in [
+        {"seed": 1, "status": "ok", "porosity_interior": 0.272, "cpu_s": 150.0, "steps": 990, "rattles": []},
+        {"seed": 2, "status": "ok", "porosity_interior": 0.271, "cpu_s": 220.0, "steps": 1010, "rattles": []}]))
+    assert main(["--kind", "lognormal", "--amplitude", "1.0", "--gpu", str(gpu), "--cpu", str(cap50), str(cap200)]) == 0
+    out = capsys.readouterr().out
+    assert "| 1 | 150 | 100 | 1.50 | 990 | 1000 | 0 / 1 |" in out
+    assert "| 2 | 220 | 200 | 1.10 | 1010 | - | 0 / - |" in out
+    assert "| 3 | 150" not in out
+    assert "CPU s this / first: median 1.30 (min 1.10, max 1.50; 2 seeds)" in out

@@ -7,7 +7,8 @@ difference of the means (Welch's t test), the mean paired difference GPU - CPU (
 test, seeds present on both sides), and the ratio of the one-pack standard deviations (F test,
 two-sided). With several GPU files, each later one is then compared with the first in the
 same way, and each later CPU file with the first CPU file (``this`` - ``first``, e.g. another
-solver cap against the preset's). Only rows with status 'ok' count.
+solver cap against the preset's), with their CPU seconds, steps and rattle warnings paired by
+seed. Only rows with status 'ok' count.
 
     python benchmarks/gpu/compare_backends.py --kind lognormal --amplitude 1.0 \\
         --gpu benchmarks/gpu/results/study.csv benchmarks/gpu/results/study_own_libraries.csv \\
@@ -36,10 +37,10 @@ def gpu_rows(path: Path, kind: str, amplitude: float) -> dict[int, float]:
             if r["kind"] == kind and math.isclose(float(r["amplitude"]), amplitude) and r["status"] == "ok"}
 
 
-def cpu_rows(path: Path) -> dict[int, float]:
-    """{seed: interior porosity} of the 'ok' rows of a cpu_twin.py JSON-lines file."""
+def cpu_records(path: Path) -> dict[int, dict]:
+    """{seed: row} of the 'ok' rows of a cpu_twin.py JSON-lines file."""
     rows = [json.loads(line) for line in open(path) if line.strip()]
-    return {int(r["seed"]): float(r["porosity_interior"]) for r in rows if r.get("status") == "ok"}
+    return {int(r["seed"]): r for r in rows if r.get("status") == "ok"}
 
 
 def compare(gpu: dict[int, float], cpu: dict[int, float]) -> dict:
@@ -74,6 +75,25 @@ def print_pairs(title: str, a_name: str, b_name: str, r: dict) -> None:
         print(f"one pack's SD: {a_name} {r['sd'][0]:.4f}, {b_name} {r['sd'][1]:.4f}, F test p = {r['f_p']:.3g}")
 
 
+def print_costs(this: dict[int, dict], first: dict[int, dict]) -> None:
+    """CPU seconds, steps and rattle warnings of two CPU runs, paired by seed, and the median of
+    the per-seed CPU ratios (meaningful only where both ran on one machine at the same time)."""
+    def cell(row, key):
+        v = row.get(key)
+        return "-" if v is None else (str(len(v)) if isinstance(v, list) else f"{v:.0f}")
+    print("| seed | CPU s this | CPU s first | this / first | steps this | steps first | rattle warnings this / first |")
+    print("|---:|---:|---:|---:|---:|---:|---|")
+    ratios = []
+    for s in sorted(set(this) & set(first)):
+        a, b = this[s], first[s]
+        ratios.append(a["cpu_s"] / b["cpu_s"])
+        print(f"| {s} | {a['cpu_s']:.0f} | {b['cpu_s']:.0f} | {ratios[-1]:.2f} | {cell(a, 'steps')} | "
+              f"{cell(b, 'steps')} | {cell(a, 'rattles')} / {cell(b, 'rattles')} |")
+    if ratios:
+        print(f"CPU s this / first: median {np.median(ratios):.2f} (min {min(ratios):.2f}, max {max(ratios):.2f}; "
+              f"{len(ratios)} seeds)")
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--kind", required=True, choices=("monodisperse", "lognormal"))
@@ -86,9 +106,10 @@ def main(argv=None) -> int:
     for p in [*args.gpu, *args.cpu]:
         if not p.is_file():
             ap.error(f"{p}: no such file")
-    cpus = {}
+    cpus, records = {}, {}
     for path in args.cpu:
-        cpus[path] = cpu_rows(path)
+        records[path] = cpu_records(path)
+        cpus[path] = {seed: float(r["porosity_interior"]) for seed, r in records[path].items()}
         if len(cpus[path]) == 0:
             ap.error(f"{path}: no 'ok' rows")
     for path, cpu in cpus.items():
@@ -111,6 +132,8 @@ def main(argv=None) -> int:
     base = args.cpu[0]
     for path in args.cpu[1:]:                 # the CPU runs against the first (e.g. CG cap 200 against 50)
         print_pairs(f"CPU: {path} against {base}", "this", "first", compare(cpus[path], cpus[base]))
+        print()
+        print_costs(records[path], records[base])
     return 0
 
 if __name__ == "__main__":
