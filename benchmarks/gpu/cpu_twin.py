@@ -48,6 +48,8 @@ def unit_arguments(ap: argparse.ArgumentParser, amplitude: float = 0.3, grains: 
     ap.add_argument("--jobs", type=at_least_one, default=1)
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--save-dir", type=Path, default=None, help="also save each pack there (seed_<seed>.h5)")
+    ap.add_argument("--iterations", type=at_least_one, default=None,
+                    help="the solver's iteration cap instead of the preset's")
 
 
 def batch_arguments(ap: argparse.ArgumentParser) -> None:
@@ -81,14 +83,14 @@ def unit_spec(args):
     from particula_mj import spec as S
 
     spec = paper_spec(args.kind, args.amplitude, args.grains, preset=args.preset,
-                      iterations=getattr(args, "iterations", None))
+                      iterations=args.iterations)
     return S.replace(spec, solver=S.replace(spec.solver, threads=1))
 
 
 def build_pending(args, spec, worker, **extra):
     """Build the realizations not yet in ``args.out`` with ``worker(spec, save_dir=)`` (a pool
-    of ``args.jobs``), appending each row (with ``extra`` and the unit's names) as it comes;
-    yields the rows."""
+    of ``args.jobs``), appending each row (with ``extra``, the unit's names and the solver's
+    iteration cap, None for the preset's) as it comes; yields the rows."""
     from particula_mj.sim.batch import realization_specs
 
     done = set()
@@ -99,7 +101,8 @@ def build_pending(args, spec, worker, **extra):
         args.save_dir.mkdir(parents=True, exist_ok=True)
     with ProcessPoolExecutor(args.jobs) as pool:
         for row in pool.map(partial(worker, save_dir=args.save_dir), todo):
-            row.update(kind=args.kind, amplitude=args.amplitude, grains=args.grains, preset=args.preset, **extra,
+            row.update(kind=args.kind, amplitude=args.amplitude, grains=args.grains, preset=args.preset,
+                       iterations=spec.solver.iterations, **extra,
                        load=os.getloadavg()[0], time=time.strftime("%Y-%m-%d %H:%M"))
             with open(args.out, "a") as f:
                 f.write(json.dumps(row, default=float) + "\n")
@@ -116,8 +119,6 @@ def main(argv=None) -> None:
                          "of it, so the plateau rule cannot stop it sooner); default: the spec's plateau rule")
     ap.add_argument("--freeze-depth", type=float, default=None,
                     help="solver.freeze_depth, mean diameters (0: no burial freezing in the pour, as in the GPU batch)")
-    ap.add_argument("--iterations", type=at_least_one, default=None,
-                    help="the solver's iteration cap instead of the preset's")
     args = ap.parse_args(argv)
 
     from particula_mj import spec as S
@@ -135,8 +136,7 @@ def main(argv=None) -> None:
     except SpecError as e:                      # a bad option value: one line, exit 2
         ap.exit(2, f"cpu_twin: {e}\n")
     for row in build_pending(args, spec, cpu_pack, quench_after=spec.solver.quench_after,
-                             shake_seconds=args.shake_seconds, freeze_depth=spec.solver.freeze_depth,
-                             iterations=spec.solver.iterations):
+                             shake_seconds=args.shake_seconds, freeze_depth=spec.solver.freeze_depth):
         print(f"seed {row['seed']}: {row['status']} porosity {row.get('porosity_interior', float('nan')):.4f} "
               f"CPU {row['cpu_s']:.0f} s, simulated {row.get('sim_time') or float('nan'):.2f} s", flush=True)
     rows = [json.loads(line) for line in args.out.read_text().splitlines() if line.strip()]

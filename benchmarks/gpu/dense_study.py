@@ -456,6 +456,7 @@ def cpu_pack(spec, save_dir: Path | None = None) -> dict:
     """Build one pack on backend 'cpu' (worker) and summarise it; with ``save_dir``, the pack
     is also saved there as ``seed_<seed>.h5``."""
     from particula_mj.sim.protocol import build_pack
+    from particula_mj.sim.settle import ViolentRattleWarning
 
     t, c = time.perf_counter(), time.process_time()
     with warnings.catch_warnings(record=True) as caught:
@@ -471,7 +472,7 @@ def cpu_pack(spec, save_dir: Path | None = None) -> dict:
     row.update(seed=spec.seed, status="ok", wall_s=time.perf_counter() - t, cpu_s=time.process_time() - c,
                sim_time=pack.provenance.get("simulated_time"), steps=pack.provenance.get("steps"),
                rest_phases=rest_phases(pack.provenance.get("layers", [])),
-               rattles=[str(w.message).split(":")[0] for w in caught if "in place" in str(w.message)])
+               rattles=[str(w.message).split(":")[0] for w in caught if issubclass(w.category, ViolentRattleWarning)])
     return row
 
 
@@ -480,9 +481,10 @@ def rest_phases(layers: list) -> list:
     fastest grain at its end m/s, when it was damped s or None)."""
     out = []
     for k, layer in enumerate(layers):
-        settle = layer.get("protocol_shake", {}).get("settle") if "protocol_shake" in layer else layer
+        shake = layer.get("protocol_shake")
+        settle = shake.get("settle") if shake else layer
         if settle and "max_speed" in settle:
-            name = "settling after shaking" if "protocol_shake" in layer else f"layer {k}"
+            name = "settling after shaking" if shake else f"layer {k}"
             out.append((name, settle.get("time"), settle.get("max_speed"), settle.get("quenched_after")))
     return out
 

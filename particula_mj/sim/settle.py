@@ -228,6 +228,10 @@ def _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, 
             return Settled(False, elapsed, vmax, vmean, quenched)
 
 
+class ViolentRattleWarning(UserWarning):
+    """A phase rested by its grains' mean speed while its fastest grain rattled in place."""
+
+
 def warn_if_violent_rattle(label: str, mean_speed: float, max_speed: float, settle_speed: float,
                            stacklevel: int = 2) -> bool:
     """Warn when a phase rested by its grains' mean speed while its fastest grain moved faster
@@ -237,7 +241,8 @@ def warn_if_violent_rattle(label: str, mean_speed: float, max_speed: float, sett
     warnings.warn(f"{label}: at rest by the grains' mean speed ({mean_speed:.3g} m/s) while the fastest grain "
                   f"moves at {max_speed:.3g} m/s in place ({max_speed / settle_speed:.0f}x the settle speed "
                   f"{settle_speed:.3g} m/s): a contact the solver does not resolve; check the pack's deepest "
-                  f"contact, or use preset 'accurate' / a smaller solver.timestep", stacklevel=stacklevel)
+                  f"contact, or use preset 'accurate' / a smaller solver.timestep", ViolentRattleWarning,
+                  stacklevel=stacklevel)
     return True
 
 
@@ -266,6 +271,6 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
             "kinetic_energy": sim.kinetic_energy(), "quenched_after": out.quenched_after}
 
 
-__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "QUENCHED_WINDOW_SECONDS", "VIOLENT_RATTLE", "warn_if_violent_rattle",
+__all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "QUENCHED_WINDOW_SECONDS", "VIOLENT_RATTLE", "ViolentRattleWarning", "warn_if_violent_rattle",
            "Progress", "set_sleep",
            "tick_steps", "report", "Settled", "settle", "run_until_rest"]
