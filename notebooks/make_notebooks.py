@@ -412,10 +412,14 @@ leave out the draw of the grain population (docs/validation.md). The log-normal 
 with each world's own sizes and shapes (`dense_study.py --own-libraries`, amplitudes 0, 0.2, 0.4
 and 1.0, 8 realizations each, all at rest; one H100 on 2026-12-23 and one H200 on 2026-12-24;
 `benchmarks/gpu/results/study_own_libraries.csv`, the dashed series). Amplitudes 0.1, 0.3 and
-0.8, and 0.6 of the log-normal kind, are not run yet. The sections below run the sweep itself
-on this machine's CPU."""),
+0.8, and 0.6 of the log-normal kind, are not run yet on the GPU. The dotted series is the same
+log-normal study on backend 'cpu' (`benchmarks/gpu/cpu_twin.py`: the GPU study's seeds, each pack
+its own grains, the preset's solver cap; 4-6 packs an amplitude, amplitudes 0-1 in steps of 0.2;
+`benchmarks/gpu/results/cpu_twin_lognormal_2500_a*.jsonl`). The sections below run the sweep
+itself on this machine's CPU."""),
     ("code", """\
 import csv
+import json
 
 from scipy import stats
 
@@ -424,6 +428,19 @@ RESULTS = [p / "benchmarks" / "gpu" / "results"
            for p in (Path.cwd(), *Path.cwd().parents, Path(pmj.__file__).resolve().parents[1])]
 found = [r / "study.csv" for r in RESULTS if (r / "study.csv").is_file()]
 found_own = [r / "study_own_libraries.csv" for r in RESULTS if (r / "study_own_libraries.csv").is_file()]
+
+
+def twin_rows(results):
+    # the packs at rest of the log-normal study's CPU twins at the preset's solver cap, each
+    # (amplitude, seed) once
+    rows = {}
+    for path in sorted(results.glob("cpu_twin_lognormal_2500_a*.jsonl")):
+        for r in map(json.loads, filter(str.strip, open(path))):
+            if r.get("status") == "ok" and r.get("iterations") is None:
+                rows.setdefault((r["amplitude"], r["seed"]), r)
+    return list(rows.values())
+
+
 PAPER_GPU = {"monodisperse": (0.36, 0.28), "lognormal": (0.32, 0.24)}  # amplitude 0 and 1.0 (docs/references.md)
 
 
@@ -450,7 +467,7 @@ def series(rows, kind, label):
     return amps, means, cis
 
 
-def plot_study(rows, own_rows=()):
+def plot_study(rows, own_rows=(), cpu_rows=()):
     fig, ax = plt.subplots(figsize=(6.4, 5.0))
     print(f"{'size':22s} {'amplitude':>9s} {'ok/run':>7s}  interior porosity (95% CI)  bulk porosity     coordination")
     for kind, color in (("monodisperse", "tab:blue"), ("lognormal", "tab:orange")):
@@ -464,9 +481,13 @@ def plot_study(rows, own_rows=()):
     if amps:                              # each world its own sizes and shapes; drawn a little to the right
         ax.errorbar(np.add(amps, 0.015), means, yerr=np.nan_to_num(cis), marker="D", capsize=3, color="tab:red",
                     linestyle="--", label="lognormal: this package, each world its own grains")
+    amps, means, cis = series(cpu_rows, "lognormal", "lognormal, backend cpu")
+    if amps:                              # backend 'cpu', the same seeds; drawn a little to the left
+        ax.errorbar(np.subtract(amps, 0.015), means, yerr=np.nan_to_num(cis), marker="v", capsize=3,
+                    color="tab:green", linestyle=":", label="lognormal: this package on backend 'cpu', own grains")
     ax.set_xlabel("Perlin amplitude")
     ax.set_ylabel("interior porosity")
-    ax.set_title("dense frictionless packs, 2500 grains (GPU study)")
+    ax.set_title("dense frictionless packs, 2500 grains (GPU study, CPU twins)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     fig.tight_layout()
@@ -475,7 +496,8 @@ def plot_study(rows, own_rows=()):
 
 
 if found:
-    plot_study(list(csv.DictReader(open(found[0]))), list(csv.DictReader(open(found_own[0]))) if found_own else [])
+    plot_study(list(csv.DictReader(open(found[0]))), list(csv.DictReader(open(found_own[0]))) if found_own else [],
+               twin_rows(found[0].parent))
 else:
     print("benchmarks/gpu/results/study.csv is not there yet: the full-size GPU study has not been run "
           "(benchmarks/RESULTS.md, 'The headline study on one GPU', says what remains)")"""),
