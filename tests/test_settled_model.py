@@ -181,3 +181,24 @@ def test_a_pack_without_a_model_says_so():
 
     with pytest.raises(ValueError, match="model_xml"):
         random_sphere_pack(20, seed=1, solid_fraction=0.3).to_mujoco()
+
+
+def test_the_reported_worst_grain_is_the_one_the_reopened_model_moves_most(lid_pack):
+    """provenance['reopen'] names the last round's worst grain, its vertical displacement and
+    its contacts at the round's start: in the re-opened model, stepped the round's time, that
+    grain moves the most, by the reported vertical amount (5 % of the displacement: the MJCF's
+    6 significant digits), and touches as many geoms at the start (+-1: a contact at distance
+    ~0 may flip with the rounding)."""
+    reopen = lid_pack.provenance["reopen"]
+    m, d = lid_pack.to_mujoco()
+    bodies, adr = _grain_qpos_adr(m, lid_pack.n)
+    mujoco.mj_forward(m, d)
+    touching = d.contact.dist <= 0.0
+    ends = np.concatenate([m.geom_bodyid[d.contact.geom1[touching]], m.geom_bodyid[d.contact.geom2[touching]]])
+    contacts = int((ends == bodies[reopen["worst_grain"]]).sum())
+    p0 = _positions(d, adr).copy()
+    mujoco.mj_step(m, d, nstep=int(round(reopen["round_time"] / m.opt.timestep)))
+    shift = (_positions(d, adr) - p0) / lid_pack.scale[:, None]
+    assert int(np.argmax(np.linalg.norm(shift, axis=1))) == reopen["worst_grain"]
+    assert shift[reopen["worst_grain"], 2] == pytest.approx(reopen["worst_dz_d"], abs=0.05 * reopen["max_displacement_d"])
+    assert abs(contacts - reopen["worst_contacts"]) <= 1 and reopen["worst_contacts"] >= 1

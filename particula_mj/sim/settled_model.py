@@ -35,7 +35,10 @@ more than :data:`REOPEN_TOLERANCE` from its start: the round has failed, and the
 second would only cost time (the grains of a frictionless dense pack never fall asleep again,
 so both rounds used to run their full second). ``provenance['reopen']`` reports the last
 round's worst displacement where it stopped and the simulated time it ran (``round_time``);
-their ratio is the creep rate over those first ticks from rest.
+their ratio is the creep rate over those first ticks from rest. It also names the grain that
+moved most (``worst_grain``), how far it moved vertically (``worst_dz_d``) and how many
+contacts it had when the round began (``worst_contacts``): a grain that sinks by
+~0.5 g t^2 is falling freely, unsupported, and a creeping one sinks far less.
 
 Checking after every tick makes the last round stricter only in principle: it fails a pack in
 which some grain is ever more than the tolerance from its start, where the full second judged
@@ -103,7 +106,10 @@ def settle_for_reopening(sim: Simulation) -> dict:
     'max_displacement_d' (the last round's worst grain displacement over its diameter, where
     that round stopped), 'at_rest' (that displacement within :data:`REOPEN_TOLERANCE`),
     'round_time' (simulated s the last round ran: :data:`REOPEN_TIME`, less where every grain
-    slept or, in the last round, the tolerance was exceeded), 'time' (simulated s in all).
+    slept or, in the last round, the tolerance was exceeded), 'time' (simulated s in all), and
+    the last round's worst grain: 'worst_grain' (its index in the pack), 'worst_dz_d' (its
+    vertical displacement over its diameter; about -0.5 g t^2 / d for a grain that falls
+    freely) and 'worst_contacts' (its contacts at the round's start, distance <= 0).
     """
     m, d = sim.model, sim.data
     live = sim.live()
@@ -118,6 +124,15 @@ def settle_for_reopening(sim: Simulation) -> dict:
     def displacement(p0: np.ndarray) -> float:
         return float((np.linalg.norm(sim.qpos(live)[:, :3] - p0, axis=1) / diameter).max())
 
+    def contacts_of(grain_bodies: np.ndarray) -> np.ndarray:
+        """(k,) contacts at the current state that touch each body (distance <= 0)."""
+        if d.ncon == 0:
+            return np.zeros(len(grain_bodies), int)
+        c = d.contact
+        touching = c.dist <= 0.0
+        bodies = np.concatenate([m.geom_bodyid[c.geom1[touching]], m.geom_bodyid[c.geom2[touching]]])
+        return np.bincount(bodies, minlength=m.nbody)[grain_bodies]
+
     for k in range(REOPEN_ROUNDS):
         last = k == REOPEN_ROUNDS - 1
         start = (d.qpos.copy(), d.act.copy(), d.ctrl.copy())
@@ -125,6 +140,7 @@ def settle_for_reopening(sim: Simulation) -> dict:
         d.qacc_warmstart[:] = 0.0
         _wake_all(m, d)
         p0 = sim.qpos(live)[:, :3].copy()
+        contacts0 = contacts_of(sim.body[live])
         t0 = d.time
         while d.time - t0 < REOPEN_TIME - 0.5 * m.opt.timestep:
             sim.step(min(nstep, max(1, int(round((REOPEN_TIME - (d.time - t0)) / m.opt.timestep)))))
@@ -133,8 +149,11 @@ def settle_for_reopening(sim: Simulation) -> dict:
             if last and displacement(p0) > REOPEN_TOLERANCE:
                 break                # the verdict is known: the rest of the second is not used
         moved = displacement(p0)
+        shift = sim.qpos(live)[:, :3] - p0
+        worst = int(np.argmax(np.linalg.norm(shift, axis=1) / diameter))
         out.update(rounds=k + 1, max_displacement_d=moved, at_rest=moved <= REOPEN_TOLERANCE,
-                   round_time=float(d.time - t0))
+                   round_time=float(d.time - t0), worst_grain=int(live[worst]),
+                   worst_dz_d=float(shift[worst, 2] / diameter[worst]), worst_contacts=int(contacts0[worst]))
         if out["at_rest"] or last:   # the pack is the state the verdict was measured from
             d.qpos[:], d.act[:], d.ctrl[:] = start
             d.qvel[:] = 0.0
