@@ -30,7 +30,7 @@ from scipy import stats
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from compare_backends import gpu_rows  # noqa: E402
+from compare_backends import unit_rows  # noqa: E402
 from dense_study import ci95, read_rows  # noqa: E402
 
 
@@ -61,8 +61,9 @@ def twin_curve(paths: list[Path], kind: str) -> dict[float, dict[int, float]]:
 
 def gpu_curve(path: Path, kind: str) -> dict[float, dict[int, float]]:
     """{amplitude: {seed: interior porosity}} of one study CSV's 'ok' rows of one kind."""
-    amps = sorted({round(float(r["amplitude"]), 6) for r in read_rows(path) if r["kind"] == kind})
-    curve = {a: gpu_rows(path, kind, a) for a in amps}
+    rows = read_rows(path)
+    amps = sorted({round(float(r["amplitude"]), 6) for r in rows if r["kind"] == kind})
+    curve = {a: unit_rows(rows, kind, a) for a in amps}
     return {a: rows for a, rows in curve.items() if rows}
 
 
@@ -83,12 +84,11 @@ def fall(curve: dict[float, dict[int, float]]) -> tuple[float, float, float, flo
     if len(curve) < 2:
         return None
     a0, a1 = min(curve), max(curve)
-    x, y = np.array(list(curve[a0].values())), np.array(list(curve[a1].values()))
+    x, y = list(curve[a0].values()), list(curve[a1].values())
     if min(len(x), len(y)) < 2:
         return None
-    vx, vy = x.var(ddof=1) / len(x), y.var(ddof=1) / len(y)
-    dof = (vx + vy) ** 2 / (vx ** 2 / (len(x) - 1) + vy ** 2 / (len(y) - 1))
-    return a0, a1, float(y.mean() - x.mean()), float(stats.t.ppf(0.975, dof) * math.sqrt(vx + vy))
+    ci = stats.ttest_ind(y, x, equal_var=False).confidence_interval(0.95)
+    return a0, a1, float(np.mean(y) - np.mean(x)), float((ci.high - ci.low) / 2)
 
 
 def report(gpu_path: Path, gpu: dict, cpu: dict) -> None:

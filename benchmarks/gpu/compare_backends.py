@@ -31,10 +31,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from dense_study import ci95, read_rows  # noqa: E402
 
 
+def unit_rows(rows: list[dict], kind: str, amplitude: float) -> dict[int, float]:
+    """{seed: interior porosity} of the 'ok' rows of one unit among a study CSV's rows."""
+    return {int(r["seed"]): float(r["porosity_interior"]) for r in rows
+            if r["kind"] == kind and math.isclose(float(r["amplitude"]), amplitude) and r["status"] == "ok"}
+
+
 def gpu_rows(path: Path, kind: str, amplitude: float) -> dict[int, float]:
     """{seed: interior porosity} of the 'ok' rows of one unit in a study CSV."""
-    return {int(r["seed"]): float(r["porosity_interior"]) for r in read_rows(path)
-            if r["kind"] == kind and math.isclose(float(r["amplitude"]), amplitude) and r["status"] == "ok"}
+    return unit_rows(read_rows(path), kind, amplitude)
 
 
 def cpu_records(path: Path) -> dict[int, dict]:

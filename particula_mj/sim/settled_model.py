@@ -121,13 +121,12 @@ def settle_for_reopening(sim: Simulation) -> dict:
     nstep = tick_steps(sim.opts)
     t_start = d.time
 
-    def displacement(p0: np.ndarray) -> float:
-        return float((np.linalg.norm(sim.qpos(live)[:, :3] - p0, axis=1) / diameter).max())
+    def displacements(p0: np.ndarray) -> np.ndarray:
+        """(k, 3) each live grain's displacement from ``p0`` over its diameter."""
+        return (sim.qpos(live)[:, :3] - p0) / diameter[:, None]
 
     def contacts_of(grain_bodies: np.ndarray) -> np.ndarray:
         """(k,) contacts at the current state that touch each body (distance <= 0)."""
-        if d.ncon == 0:
-            return np.zeros(len(grain_bodies), int)
         c = d.contact
         touching = c.dist <= 0.0
         bodies = np.concatenate([m.geom_bodyid[c.geom1[touching]], m.geom_bodyid[c.geom2[touching]]])
@@ -146,14 +145,14 @@ def settle_for_reopening(sim: Simulation) -> dict:
             sim.step(min(nstep, max(1, int(round((REOPEN_TIME - (d.time - t0)) / m.opt.timestep)))))
             if not d.tree_awake[trees].any():
                 break
-            if last and displacement(p0) > REOPEN_TOLERANCE:
+            if last and np.linalg.norm(displacements(p0), axis=1).max() > REOPEN_TOLERANCE:
                 break                # the verdict is known: the rest of the second is not used
-        moved = displacement(p0)
-        shift = sim.qpos(live)[:, :3] - p0
-        worst = int(np.argmax(np.linalg.norm(shift, axis=1) / diameter))
-        out.update(rounds=k + 1, max_displacement_d=moved, at_rest=moved <= REOPEN_TOLERANCE,
-                   round_time=float(d.time - t0), worst_grain=int(live[worst]),
-                   worst_dz_d=float(shift[worst, 2] / diameter[worst]), worst_contacts=int(contacts0[worst]))
+        shift = displacements(p0)
+        moved = np.linalg.norm(shift, axis=1)
+        worst = int(np.argmax(moved))
+        out.update(rounds=k + 1, max_displacement_d=float(moved[worst]), at_rest=bool(moved[worst] <= REOPEN_TOLERANCE),
+                   round_time=float(d.time - t0), worst_grain=int(live[worst]), worst_dz_d=float(shift[worst, 2]),
+                   worst_contacts=int(contacts0[worst]))
         if out["at_rest"] or last:   # the pack is the state the verdict was measured from
             d.qpos[:], d.act[:], d.ctrl[:] = start
             d.qvel[:] = 0.0
