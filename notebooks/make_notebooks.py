@@ -404,15 +404,16 @@ batch; docs/mjx.md). Its results are committed as `benchmarks/gpu/results/study.
 a realization: interior porosity with a 2-diameter band, bulk porosity, coordination,
 deepest contact, simulated time, status); this section only reads and plots them, once they
 are there (benchmarks/RESULTS.md, "The headline study on one GPU", says how they are made and
-what has been run). Run so far (one H200 each time, 2026-12-21): amplitudes 0, 0.2, 0.4 and
-1.0 of both kinds and 0.6 of the monodisperse one, 8 realizations each; 71 of the 72 packs at
-rest (monodisperse within a 9 s cap, log-normal within 10 s). Every world of a batch has the
+what has been run). Run so far (one H200 each time, 2026-12-21, and the monodisperse 0.1 and
+0.3 on 2026-12-24): amplitudes 0, 0.2, 0.4 and 1.0 of both kinds and 0.1, 0.3 and 0.6 of the
+monodisperse one, 8 realizations each; 87 of the 88 packs at rest (monodisperse within a 9 or
+10 s cap, log-normal within 10 s). Every world of a batch has the
 grains (shapes and, for the log-normal kind, sizes) of the batch's first seed, so the intervals
 leave out the draw of the grain population (docs/validation.md). The log-normal kind ran again
-with each world's own sizes and shapes (`dense_study.py --own-libraries`, amplitudes 0, 0.2, 0.4
-and 1.0, 8 realizations each, all at rest; one H100 on 2026-12-23 and one H200 on 2026-12-24;
-`benchmarks/gpu/results/study_own_libraries.csv`, the dashed series). Amplitudes 0.1, 0.3 and
-0.8, and 0.6 of the log-normal kind, are not run yet on the GPU. The dotted series is the same
+with each world's own sizes and shapes (`dense_study.py --own-libraries`, amplitudes 0 to 1 in
+steps of 0.2, 8 realizations each, all 48 at rest; one H100 on 2026-12-23 and one H200 each time
+on 2026-12-24; `benchmarks/gpu/results/study_own_libraries.csv`, the dashed series). Amplitude
+0.8 of the monodisperse kind is not run yet on the GPU. The dotted series is the same
 log-normal study on backend 'cpu' (`benchmarks/gpu/cpu_twin.py`: the GPU study's seeds, each pack
 its own grains, the preset's solver cap; 4-6 packs an amplitude, amplitudes 0-1 in steps of 0.2;
 `benchmarks/gpu/results/cpu_twin_lognormal_2500_a*.jsonl`). The sections below run the sweep
