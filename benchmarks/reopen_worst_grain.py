@@ -6,15 +6,18 @@ Rebuilds ``pour.py``'s pour (same spec, same seed, so the same pack) and inspect
 its state when the replay's last round wakes every grain (``provenance['reopen']`` names
 the grain: ``worst_grain``). ``--trace`` also follows the grain through every replay tick:
 its height, vertical speed, whether its tree is awake and its contacts (partner, distance),
-printed where the round, the awake flag or the partners change.
+printed where the round, the awake flag or the partners change. ``--replay-sleep-fraction F``
+runs the replay with MuJoCo's sleep tolerance scaled by F (the pour keeps the preset's) and
+prints the replay's wall time, to weigh a stricter sleep against its cost.
 
-    python benchmarks/reopen_worst_grain.py --n 5000 --seed 0 --grain 2059 [--trace]
+    python benchmarks/reopen_worst_grain.py --n 5000 --seed 0 --grain 2059 [--trace] [--replay-sleep-fraction 0.1]
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+import time
 from pathlib import Path
 
 import mujoco
@@ -24,9 +27,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from pour import pour_spec  # noqa: E402
 
-from particula_mj.sim import settled_model  # noqa: E402
+from particula_mj.sim import protocol, settled_model  # noqa: E402
 from particula_mj.sim.cpu import Simulation  # noqa: E402
-from particula_mj.sim.protocol import build_pack  # noqa: E402
 from particula_mj.sim.settle import TICK_SECONDS  # noqa: E402
 
 
@@ -102,6 +104,8 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--grain", type=int, required=True, help="the grain to inspect (provenance['reopen']['worst_grain'])")
     ap.add_argument("--trace", action="store_true", help="follow the grain through every replay tick")
+    ap.add_argument("--replay-sleep-fraction", type=float, default=1.0,
+                    help="scale MuJoCo's sleep tolerance by this during the replay (default 1: as the package does)")
     args = ap.parse_args()
     records: list = []
     wake, rounds = settled_model._wake_all, []
@@ -114,15 +118,30 @@ def main() -> int:
             steps = max(1, int(round(TICK_SECONDS / m.opt.timestep)))   # the replay's tick (settle.tick_steps)
             inspect(m, d, args.grain, spec.layers[0].groups[0].size.diameter, steps)
 
+    replay, replay_wall = protocol.settle_for_reopening, []
+
+    def scaled_replay(sim: Simulation) -> dict:
+        saved = sim.model.opt.sleep_tolerance
+        sim.model.opt.sleep_tolerance = saved * args.replay_sleep_fraction
+        t0 = time.perf_counter()
+        try:
+            return replay(sim)
+        finally:
+            replay_wall.append(time.perf_counter() - t0)
+            sim.model.opt.sleep_tolerance = saved
+
     settled_model._wake_all = recording
+    protocol.settle_for_reopening = scaled_replay
     step = Simulation.step
     if args.trace:
         Simulation.step = traced_steps(args.grain, rounds, records)
     try:
-        pack = build_pack(spec)
+        pack = protocol.build_pack(spec)
     finally:
         settled_model._wake_all = wake
+        protocol.settle_for_reopening = replay
         Simulation.step = step
+    print(f"replay: sleep tolerance x {args.replay_sleep_fraction:g}, {replay_wall[0]:.1f} s wall")
     if args.trace:
         print(f"grain {args.grain} through the replay (sleep tolerance {pack.provenance['solver']['sleep_tolerance']:.2e} m/s):")
         print_trace(records)

@@ -69,7 +69,13 @@ round was also run from the same state, and gave the same verdict):
   halved (26 -> 13 s). Over 16 seeds the last round ran 10-30 ms (the packs' simulated time
   0.97-0.99 s shorter), a pack's CPU time fell to 0.66x (0.74x in an earlier run of the same
   steps: a shared 2-core machine) and the interior porosity did not change (0.3193 +- 0.0036
-  against 0.3193 +- 0.0037; the full round was not rerun for these).
+  against 0.3193 +- 0.0037; the full round was not rerun for these);
+* the verdict rests on MuJoCo's sleeping at the preset's tolerance: the packs that pass do so
+  because their grains fall asleep within a tick or two of being woken from rest. With the
+  replay's sleep tolerance 10x smaller, 0 of 6 default 300-sphere pours passed (each second
+  round failed after 30-70 ms at 0.52-0.71 % of d) where all 6 pass as is, and the 5000-sphere
+  pour of seed 0 failed on another grain (benchmarks/RESULTS.md, "Eighteenth session"). A
+  re-opened pack stepped with sleeping off creeps that much before it settles.
 """
 
 from __future__ import annotations
