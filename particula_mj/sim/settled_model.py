@@ -75,7 +75,8 @@ round was also run from the same state, and gave the same verdict):
   replay's sleep tolerance 10x smaller, 0 of 6 default 300-sphere pours passed (each second
   round failed after 30-70 ms at 0.52-0.71 % of d) where all 6 pass as is, and the 5000-sphere
   pour of seed 0 failed on another grain (benchmarks/RESULTS.md, "Eighteenth session"). A
-  re-opened pack stepped with sleeping off creeps that much before it settles.
+  re-opened pack stepped with such a tolerance creeps that much (how far it goes on, and with
+  sleeping off, was not measured).
 """
 
 from __future__ import annotations
