@@ -107,6 +107,12 @@ def main() -> int:
     ap.add_argument("--replay-sleep-fraction", type=float, default=1.0,
                     help="scale MuJoCo's sleep tolerance by this during the replay (default 1: as the package does)")
     args = ap.parse_args()
+    if args.n < 1:
+        ap.error(f"--n {args.n}: must be at least 1")
+    if not 0 <= args.grain < args.n:
+        ap.error(f"--grain {args.grain}: must be a grain of the pack, 0 to {args.n - 1}")
+    if not args.replay_sleep_fraction > 0:
+        ap.error(f"--replay-sleep-fraction {args.replay_sleep_fraction}: must be > 0")
     records: list = []
     wake, rounds = settled_model._wake_all, []
     spec = pour_spec(args.n, "sphere", seed=args.seed, threads=1)
@@ -143,7 +149,8 @@ def main() -> int:
         Simulation.step = step
     print(f"replay: sleep tolerance x {args.replay_sleep_fraction:g}, {replay_wall[0]:.1f} s wall")
     if args.trace:
-        print(f"grain {args.grain} through the replay (sleep tolerance {pack.provenance['solver']['sleep_tolerance']:.2e} m/s):")
+        tolerance = pack.provenance["solver"]["sleep_tolerance"] * args.replay_sleep_fraction
+        print(f"grain {args.grain} through the replay (sleep tolerance {tolerance:.2e} m/s):")
         print_trace(records)
     print("provenance['reopen']:", pack.provenance["reopen"])
     return 0

@@ -64,7 +64,7 @@ def gpu_curve(path: Path, kind: str) -> dict[float, dict[int, float]]:
     rows = read_rows(path)
     amps = sorted({round(float(r["amplitude"]), 6) for r in rows if r["kind"] == kind})
     curve = {a: unit_rows(rows, kind, a) for a in amps}
-    return {a: rows for a, rows in curve.items() if rows}
+    return {a: seeds for a, seeds in curve.items() if seeds}
 
 
 def fmt(m: float, h: float, n: int) -> str:
