@@ -1,7 +1,8 @@
 """What the CPU pack's re-open replay does to a pack: the pack before and after it.
 
 Backend 'cpu' ends every pack with :func:`particula_mj.sim.settled_model.settle_for_reopening`
-(up to two rounds of 1 s simulated from rest, every grain awake, no quench); backend 'mjx'
+(rounds of up to 1 s simulated from rest, every grain awake, no quench: one round for these
+frictionless shaken packs since ``settled_model.reopen_rounds``, two before); backend 'mjx'
 does not. This builds realizations of the GPU study's spec (``benchmarks/gpu/dense_study.py``'s
 ``paper_spec``, the study's seeds) on backend 'cpu' and summarises each pack twice, as the
 study does (interior band ``WALL_BAND``): at the state the replay started from and at the
@@ -38,14 +39,14 @@ def before_and_after(spec, save_dir: Path | None = None) -> dict:
     start = {}
     real = protocol.settle_for_reopening
 
-    def recording(sim):
+    def recording(sim, rounds):
         contacts = sim.contacts()
         alone = grains_without_contact(contacts, sim.status == RELEASED)
         gap = dict(zip(alone.tolist(), sim.gaps(alone, 2 * SUPPORT_GAP * sim.pop.diameter.max())))
         start.update(poses=sim.poses().copy(), contacts=contacts, alone=alone, time=float(sim.data.time),
                      radius=sim.pop.radius.copy(), speed=_all_speeds(sim),
                      gaps=lambda idx, cap: np.array([gap[i] for i in idx]))
-        return real(sim)
+        return real(sim, rounds)
 
     protocol.settle_for_reopening = recording
     t, c = time.perf_counter(), time.process_time()

@@ -126,12 +126,12 @@ def main() -> int:
 
     replay, replay_wall = protocol.settle_for_reopening, []
 
-    def scaled_replay(sim: Simulation) -> dict:
+    def scaled_replay(sim: Simulation, rounds: int) -> dict:
         saved = sim.model.opt.sleep_tolerance
         sim.model.opt.sleep_tolerance = saved * args.replay_sleep_fraction
         t0 = time.perf_counter()
         try:
-            return replay(sim)
+            return replay(sim, rounds)
         finally:
             replay_wall.append(time.perf_counter() - t0)
             sim.model.opt.sleep_tolerance = saved

@@ -370,6 +370,11 @@ class SolverSettings:
             shaking) runs as it is before the grains' motion is damped (time constant twice
             the free-fall time over the smallest grain) until they are at rest: frictionless
             grains slide and rattle with no friction to stop them. inf: never.
+        reopen_rounds: rounds of the re-open replay that ends every pack on backend 'cpu'
+            (particula_mj.sim.settled_model): 2 lets a first round repair a pack whose
+            grains move when woken; None: 1 for frictionless grains that are shaken or
+            pressed (protocol 'dense' or 'compacted'), whose grains never fall asleep again
+            and never passed a second round, 2 otherwise.
     """
 
     preset: str = "balanced"
@@ -390,6 +395,7 @@ class SolverSettings:
     freeze_interval: float = 0.1
     threads: int | None = None
     quench_after: float = 2.0
+    reopen_rounds: int | None = None
 
     def __post_init__(self):
         _choice("preset", self.preset, PRESETS)
@@ -421,6 +427,10 @@ class SolverSettings:
         if self.threads is not None:
             _require("threads", self.threads, isinstance(self.threads, int) and not isinstance(self.threads, bool)
                      and 1 <= self.threads <= MAX_THREADS, f"must be an integer from 1 to {MAX_THREADS}")
+        if self.reopen_rounds is not None:
+            _require("reopen_rounds", self.reopen_rounds, isinstance(self.reopen_rounds, int)
+                     and not isinstance(self.reopen_rounds, bool) and self.reopen_rounds >= 1,
+                     "must be an integer >= 1 (or omitted: chosen from the grains' friction and the protocol)")
 
 
 @dataclass(frozen=True)

@@ -5,12 +5,14 @@ it lets come to rest."""
 import warnings
 from types import SimpleNamespace
 
+import mujoco
 import numpy as np
 import pytest
 
 from checks import assert_contained
 from particula_mj import spec as S
 from particula_mj.sim import settle as settle_mod
+from particula_mj.sim import settled_model
 from particula_mj.sim.protocol import build_pack
 from particula_mj.sim.rest import MeanSpeedWindow, mean_speed, mean_speed_of, rest_speed
 
@@ -126,6 +128,19 @@ def jammed_spec() -> S.PackSpec:
                       container=S.Container(kind="box", size=(1.0, 1.0, 1.0), auto_size=True, friction=0.0))
 
 
+def reopened_drift(pack, seconds: float) -> float:
+    """Largest grain displacement, in diameters, over ``seconds`` of the pack's stored model
+    stepped from its keyframe with every grain awake."""
+    m, d = pack.to_mujoco()
+    settled_model._wake_all(m, d)
+    adr = np.array([m.jnt_qposadr[m.body_jntadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"grain{i}")]]
+                    for i in range(pack.n)])
+    p0 = d.qpos[adr[:, None] + np.arange(3)].copy()
+    mujoco.mj_step(m, d, nstep=int(round(seconds / m.opt.timestep)))
+    moved = np.linalg.norm(d.qpos[adr[:, None] + np.arange(3)] - p0, axis=1)
+    return float((moved / pack.scale).max())
+
+
 def test_a_jammed_frictionless_pack_comes_to_rest_in_balance():
     """Seeds 0-3 of the jammed pile. Which of them ends its pour's rest with a grain still
     jittering faster than the settle speed depends on the rounding of a chaotic pour (seed 0
@@ -145,11 +160,13 @@ def test_a_jammed_frictionless_pack_comes_to_rest_in_balance():
         assert layer["quenched_after"] is None and shaken["quenched_after"] is None
         assert min(shaken["max_speed"], shaken["mean_speed"]) < settle
         # what the rule calls at rest is a jammed pack: every grain inside, and it stays put
-        # when re-opened (all grains awake, from rest): at most 5 % of a diameter in its replay
-        # of up to 2 s, where grains moving at the settle speed (0.94 diameters a second) would
-        # go ~40x further
+        # when re-opened (all grains awake, from rest): at most 5 % of a diameter in 1 s,
+        # where grains moving at the settle speed (0.94 diameters a second) would go ~20x
+        # further. (Its own replay is one round, stopped once a grain is 0.5 % of d away:
+        # frictionless and shaken, see settled_model.reopen_rounds.)
         assert_contained(pack)
-        assert prov["reopen"]["max_displacement_d"] < 0.05, seed
+        assert prov["reopen"]["max_rounds"] == 1 and prov["reopen"]["rounds"] == 1
+        assert reopened_drift(pack, 1.0) < 0.05, seed
     assert jittered >= 1
 
 

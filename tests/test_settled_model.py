@@ -31,9 +31,9 @@ def perlin_run():
     replay = protocol.settle_for_reopening
     entry = {}
 
-    def recording(sim):
+    def recording(sim, rounds):
         entry["qpos"] = sim.qpos(sim.live()).copy()
-        return replay(sim)
+        return replay(sim, rounds)
 
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(protocol, "settle_for_reopening", recording)
@@ -202,3 +202,28 @@ def test_the_reported_worst_grain_is_the_one_the_reopened_model_moves_most(lid_p
     assert int(np.argmax(np.linalg.norm(shift, axis=1))) == reopen["worst_grain"]
     assert shift[reopen["worst_grain"], 2] == pytest.approx(reopen["worst_dz_d"], abs=0.05 * reopen["max_displacement_d"])
     assert abs(contacts - reopen["worst_contacts"]) <= 1 and reopen["worst_contacts"] >= 1
+
+
+@pytest.mark.parametrize("friction, protocol, given, rounds", [
+    (0.0, "dense", None, 1),          # frictionless and shaken: its grains never sleep again
+    (0.0, "compacted", None, 1),
+    (0.0, "loose", None, REOPEN_ROUNDS),
+    (0.5, "dense", None, REOPEN_ROUNDS),
+    (0.0, "dense", 2, 2),             # the spec's own choice wins
+    (0.5, "loose", 3, 3),
+])
+def test_replay_rounds_follow_friction_and_protocol(friction, protocol, given, rounds):
+    spec = _spec("sphere", 10, protocol)
+    layer = spec.layers[0]
+    spec = S.replace(spec, layers=(S.replace(layer, groups=(S.replace(layer.groups[0], friction=friction),)),),
+                     solver=S.replace(spec.solver, reopen_rounds=given))
+    assert settled_model.reopen_rounds(spec) == rounds
+
+
+def test_one_frictional_group_keeps_two_rounds():
+    """Frictionless means every group: one group with friction keeps the repair round."""
+    spec = _spec("sphere", 10, "dense")
+    g = spec.layers[0].groups[0]
+    groups = (S.replace(g, friction=0.0), S.replace(g, name="rough", friction=0.3))
+    spec = S.replace(spec, layers=(S.replace(spec.layers[0], groups=groups),))
+    assert settled_model.reopen_rounds(spec) == REOPEN_ROUNDS

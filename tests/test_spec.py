@@ -57,6 +57,9 @@ def test_with_value_edits_one_nested_field():
     ("[solver]\nthreads = 100000", "solver.threads"),
     ("[solver]\nfreeze_depth = -1", "solver.freeze_depth"),
     ("[solver]\nfreeze_interval = 0", "solver.freeze_interval"),
+    ("[solver]\nreopen_rounds = 0", "solver.reopen_rounds"),
+    ("[solver]\nreopen_rounds = 1.5", "solver.reopen_rounds"),
+    ("[solver]\nreopen_rounds = true", "solver.reopen_rounds"),
     ("seed = 'abc'", "seed"),
 ])
 def test_bad_fields_are_named(text, field):

@@ -472,6 +472,7 @@ def cpu_pack(spec, save_dir: Path | None = None) -> dict:
     row.update(seed=spec.seed, status="ok", wall_s=time.perf_counter() - t, cpu_s=time.process_time() - c,
                sim_time=pack.provenance.get("simulated_time"), steps=pack.provenance.get("steps"),
                rest_phases=rest_phases(pack.provenance.get("layers", [])),
+               reopen=pack.provenance.get("reopen"), phase_wall_s=pack.provenance.get("wall_time"),
                rattles=[str(w.message).split(":")[0] for w in caught if issubclass(w.category, ViolentRattleWarning)])
     return row
 

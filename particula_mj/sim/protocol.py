@@ -26,7 +26,7 @@ from .burial import BurialFreezer
 from .cpu import STATIC, Simulation
 from .deposit import Depositor, pile_top
 from .settle import Progress, report, run_until_rest, set_sleep, tick_steps
-from .settled_model import settle_for_reopening
+from .settled_model import reopen_rounds, settle_for_reopening
 
 
 def pour_layer(sim: Simulation, indices: np.ndarray, layer: Layer, rng: np.random.Generator,
@@ -144,7 +144,7 @@ def build_pack(spec: PackSpec, progress: bool | str = False) -> Pack:
             layers.append({"press": lid_diag})
             wall["press"] = time.perf_counter() - t
         t = time.perf_counter()     # a state that a re-opened model keeps (sim.settled_model)
-        reopen = settle_for_reopening(sim)
+        reopen = settle_for_reopening(sim, reopen_rounds(spec))
         if lid_state is not None:   # the lid where it ended
             lid_state = replace(lid_state, height=compaction.lid_height(sim), force=compaction.lid_contacts(sim)[0])
         wall["reopen"] = time.perf_counter() - t

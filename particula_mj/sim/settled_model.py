@@ -27,8 +27,9 @@ therefore replays what a re-opened model does: from the final poses, zero veloci
 every grain awake, it steps up to :data:`REOPEN_TIME` (stopping once every grain sleeps
 again) and measures how far each grain moved. Where no grain moved more than
 :data:`REOPEN_TOLERANCE` of its diameter, that starting state is the pack; otherwise the state
-reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds; a pack that still fails
-is the state its last round started from). Earlier rounds run
+reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds, one for frictionless
+shaken or pressed packs, :func:`reopen_rounds`; a pack that still fails is the state its last
+round started from). Earlier rounds run
 their full length, since their end is the next round's start. The last round has no next
 start, so it stops after the first tick (:func:`.settle.tick_steps`) at which some grain is
 more than :data:`REOPEN_TOLERANCE` from its start: the round has failed, and the rest of its
@@ -70,6 +71,11 @@ round was also run from the same state, and gave the same verdict):
   0.97-0.99 s shorter), a pack's CPU time fell to 0.66x (0.74x in an earlier run of the same
   steps: a shared 2-core machine) and the interior porosity did not change (0.3193 +- 0.0036
   against 0.3193 +- 0.0037; the full round was not rerun for these);
+* a frictionless shaken pack's first round is no repair: on two seeds of the 500-grain paper
+  pack every grain stayed awake for its whole second (the fastest at 4-27 mm/s) and the second
+  round failed too, as on every such pack measured, so these packs run one round
+  (:func:`reopen_rounds`): the 2500-grain pack at amplitude 0.4 lost 1002 steps (51-65 s of
+  wall) and its interior porosity moved by at most 1e-4 over 4 seeds;
 * the verdict rests on MuJoCo's sleeping at the preset's tolerance: the packs that pass do so
   because their grains fall asleep within a tick or two of being woken from rest. With the
   replay's sleep tolerance 10x smaller, 0 of 6 default 300-sphere pours passed (each second
@@ -95,7 +101,28 @@ REOPEN_TIME = 1.0
 REOPEN_TOLERANCE = 0.005
 """Largest displacement in that time for the pack to count as at rest, in grain diameters."""
 REOPEN_ROUNDS = 2
-"""Rounds of replaying before the run gives up (and reports the displacement)."""
+"""Rounds of replaying before the run gives up (and reports the displacement), unless the
+spec's ``solver.reopen_rounds`` or :func:`reopen_rounds` says otherwise."""
+
+
+def reopen_rounds(spec) -> int:
+    """Rounds of the replay for ``spec`` (a :class:`particula_mj.spec.PackSpec`):
+    ``solver.reopen_rounds`` if given; else 1 for frictionless grains (every group's friction
+    0) that are shaken or pressed (protocol 'dense' or 'compacted'), else :data:`REOPEN_ROUNDS`.
+
+    A first round that fails is a repair only if its grains fall asleep where they moved to.
+    A frictionless shaken pack's grains never do: woken from rest they jitter in their cages
+    for the whole second (all 500 awake, the fastest at 4-20 mm/s, on two seeds of the GPU
+    study's 500-grain pack) and every second round measured failed (those two, 16 seeds at
+    500 grains, 3 log-normal 2500-grain packs), so their first round only cost ~1/6 of the
+    pack's time (benchmarks/RESULTS.md, "The re-open replay's rounds"). Pours, frictional
+    dense packs and frictionless pours fall asleep within 0.01-0.13 s of a first round, and
+    3 of 12 300-grain pours failed it and passed the second (one failed both).
+    """
+    if spec.solver.reopen_rounds is not None:
+        return spec.solver.reopen_rounds
+    frictionless = all(g.friction == 0 for layer in spec.layers for g in layer.groups)
+    return 1 if frictionless and spec.protocol in ("dense", "compacted") else REOPEN_ROUNDS
 
 
 def _wake_all(m: mujoco.MjModel, d: mujoco.MjData) -> None:
@@ -106,10 +133,12 @@ def _wake_all(m: mujoco.MjModel, d: mujoco.MjData) -> None:
     m.opt.enableflags = saved
 
 
-def settle_for_reopening(sim: Simulation) -> dict:
-    """Bring the pack to a state that stays at rest when re-opened (see the module docstring).
+def settle_for_reopening(sim: Simulation, rounds: int = REOPEN_ROUNDS) -> dict:
+    """Bring the pack to a state that stays at rest when re-opened (see the module docstring),
+    in at most ``rounds`` rounds (:func:`reopen_rounds`).
 
-    Leaves ``sim.data`` at that state (velocities zero) and returns diagnostics: 'rounds',
+    Leaves ``sim.data`` at that state (velocities zero) and returns diagnostics: 'rounds'
+    (run), 'max_rounds' (``rounds``),
     'max_displacement_d' (the last round's worst grain displacement over its diameter, where
     that round stopped), 'at_rest' (that displacement within :data:`REOPEN_TOLERANCE`),
     'round_time' (simulated s the last round ran: :data:`REOPEN_TIME`, less where every grain
@@ -120,7 +149,8 @@ def settle_for_reopening(sim: Simulation) -> dict:
     """
     m, d = sim.model, sim.data
     live = sim.live()
-    out = {"rounds": 0, "max_displacement_d": 0.0, "at_rest": True, "round_time": 0.0, "time": 0.0}
+    out = {"rounds": 0, "max_rounds": rounds, "max_displacement_d": 0.0, "at_rest": True, "round_time": 0.0,
+           "time": 0.0}
     if len(live) == 0:
         return out
     diameter = sim.pop.diameter[live]
@@ -139,8 +169,8 @@ def settle_for_reopening(sim: Simulation) -> dict:
         bodies = np.concatenate([m.geom_bodyid[c.geom1[touching]], m.geom_bodyid[c.geom2[touching]]])
         return np.bincount(bodies, minlength=m.nbody)[grain_bodies]
 
-    for k in range(REOPEN_ROUNDS):
-        last = k == REOPEN_ROUNDS - 1
+    for k in range(rounds):
+        last = k == rounds - 1
         start = (d.qpos.copy(), d.act.copy(), d.ctrl.copy())
         d.qvel[:] = 0.0
         d.qacc_warmstart[:] = 0.0

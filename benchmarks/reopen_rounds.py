@@ -1,0 +1,151 @@
+"""What each round of the re-open replay does, tick by tick, and what its rounds cost.
+
+Builds packs (``pour.py``'s loose pours of spheres or Perlin grains, or the GPU study's
+frictionless dense pack, ``dense_study.paper_spec``) with the replay of
+:mod:`particula_mj.sim.settled_model` replaced by an instrumented one that runs every round
+to its end (``REOPEN_TIME``, or until every grain sleeps: no early stop on failure, unless
+``--stop-last-round``; ``--damp-repair`` damps a failed first round from its first failing
+tick, to see whether a damped repair ends sooner) and records after every tick the worst grain's displacement from the round's start (in
+diameters), the fastest grain's speed (m/s) and the awake grains. Per round it prints the
+first tick at which some grain is beyond ``REOPEN_TOLERANCE``, where the round ended and
+its wall time; per seed, the verdict the package's replay reaches (passes in round 1,
+passes in round 2, fails). The pack goes on from the state the package's replay would
+leave. JSON lines in ``--out``.
+
+    python benchmarks/reopen_rounds.py --scene pour-sphere --n 300 --seeds 0 1 2 3 4 5 --out /tmp/r.jsonl
+    python benchmarks/reopen_rounds.py --scene paper --n 500 --amplitude 0.3 --seeds 4221558276 179940959 --out /tmp/p.jsonl
+    python benchmarks/reopen_rounds.py --scene pour-sphere --n 5000 --seeds 0 2 --damp-repair --stop-last-round --out /tmp/d.jsonl
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent / "gpu"))
+
+from pour import pour_spec  # noqa: E402
+
+from particula_mj import spec as S  # noqa: E402
+from particula_mj.sim import protocol, settled_model  # noqa: E402
+from particula_mj.sim.settle import tick_steps  # noqa: E402
+
+
+def scene_spec(scene: str, n: int, seed: int, amplitude: float, kind: str, friction: float = 0.5,
+               protocol: str = "loose") -> S.PackSpec:
+    """The pack to build: a pour of ``pour.py`` (its protocol and friction as given) or the
+    study's dense frictionless pack."""
+    if scene == "paper":
+        from dense_study import paper_spec
+
+        spec = paper_spec(kind, amplitude, n, preset="balanced")
+        return S.replace(spec, seed=seed, solver=S.replace(spec.solver, threads=1))
+    return pour_spec(n, scene.removeprefix("pour-"), seed=seed, threads=1, friction=friction, protocol=protocol)
+
+
+def instrumented_replay(rounds: int, log: list, damp_repair: bool = False, stop_last: bool = False):
+    """A stand-in for ``settle_for_reopening`` that runs ``rounds`` full rounds, appending to
+    ``log`` one dict a round, then leaves the state the package's replay would (the start of
+    the first passing round, else of the last round) and returns the package's verdict. With
+    ``damp_repair``, a round that is not the last is damped (the quench's time constant) from
+    its first tick with a grain beyond the tolerance to its end: its verdict is known, and
+    the rest of it is a repair whose end only needs to be at rest. With ``stop_last``, the last
+    round stops at its first failing tick, as the package's does."""
+
+    def replay(sim, _rounds_the_package_would_run: int) -> dict:
+        m, d = sim.model, sim.data
+        live = sim.live()
+        diameter = sim.pop.diameter[live]
+        trees = m.body_treeid[sim.body[live]]
+        nstep = tick_steps(sim.opts)
+        starts, t_start = [], d.time
+        for k in range(rounds):
+            starts.append((d.qpos.copy(), d.act.copy(), d.ctrl.copy()))
+            d.qvel[:] = 0.0
+            d.qacc_warmstart[:] = 0.0
+            settled_model._wake_all(m, d)
+            p0 = sim.qpos(live)[:, :3].copy()
+            t0, w0 = d.time, time.perf_counter()
+            ticks = []
+            while d.time - t0 < settled_model.REOPEN_TIME - 0.5 * m.opt.timestep:
+                sim.step(nstep)
+                disp = np.linalg.norm(sim.qpos(live)[:, :3] - p0, axis=1) / diameter
+                speed = np.linalg.norm(sim.qvel(live)[:, :3], axis=1)
+                ticks.append((float(d.time - t0), float(disp.max()), float(speed.max()),
+                              int(d.tree_awake[trees].sum())))
+                failed = disp.max() > settled_model.REOPEN_TOLERANCE
+                if damp_repair and k < rounds - 1 and sim.damping_tau is None and failed:
+                    sim.set_damping(sim.opts.quench_tau)
+                if stop_last and k == rounds - 1 and failed:
+                    break
+                if not d.tree_awake[trees].any():
+                    break
+            sim.set_damping(None)
+            over = [t for t, disp, _, _ in ticks if disp > settled_model.REOPEN_TOLERANCE]
+            log.append({"round": k + 1, "wall_s": time.perf_counter() - w0, "time": ticks[-1][0],
+                        "end_disp_d": ticks[-1][1], "max_disp_d": max(t[1] for t in ticks),
+                        "first_over": over[0] if over else None, "all_asleep": ticks[-1][3] == 0,
+                        "passes": ticks[-1][1] <= settled_model.REOPEN_TOLERANCE, "ticks": ticks})
+        verdict = next((r for r in log if r["passes"]), None)
+        chosen = starts[verdict["round"] - 1] if verdict else starts[-1]
+        d.qpos[:], d.act[:], d.ctrl[:] = chosen
+        d.qvel[:] = 0.0
+        settled_model._wake_all(m, d)
+        return {"rounds": verdict["round"] if verdict else rounds, "at_rest": verdict is not None,
+                "max_displacement_d": (verdict or log[-1])["end_disp_d"], "time": float(d.time - t_start)}
+
+    return replay
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--scene", choices=("pour-sphere", "pour-perlin", "paper"), default="pour-sphere")
+    ap.add_argument("--n", type=int, default=300)
+    ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    ap.add_argument("--amplitude", type=float, default=0.3, help="paper scene: Perlin amplitude")
+    ap.add_argument("--kind", choices=("monodisperse", "lognormal"), default="monodisperse")
+    ap.add_argument("--friction", type=float, default=0.5, help="pour scenes: grains' and walls' friction")
+    ap.add_argument("--protocol", choices=("loose", "dense", "compacted"), default="loose",
+                    help="pour scenes (compacted: the default lid, 1000 Pa)")
+    ap.add_argument("--rounds", type=int, default=2)
+    ap.add_argument("--damp-repair", action="store_true",
+                    help="damp a round that is not the last from its first failing tick on")
+    ap.add_argument("--stop-last-round", action="store_true",
+                    help="stop the last round at its first failing tick, as the package does (default: run it out)")
+    ap.add_argument("--out", type=Path, required=True)
+    args = ap.parse_args(argv)
+    real = protocol.settle_for_reopening
+    for seed in args.seeds:
+        log: list = []
+        protocol.settle_for_reopening = instrumented_replay(args.rounds, log, args.damp_repair, args.stop_last_round)
+        t = time.perf_counter()
+        try:
+            pack = protocol.build_pack(scene_spec(args.scene, args.n, seed, args.amplitude, args.kind,
+                                                           args.friction, args.protocol))
+        finally:
+            protocol.settle_for_reopening = real
+        wall = pack.provenance["wall_time"]
+        row = {"scene": args.scene, "n": args.n, "seed": seed, "amplitude": args.amplitude, "kind": args.kind,
+               "friction": args.friction, "protocol": args.protocol, "damp_repair": args.damp_repair,
+               "stop_last_round": args.stop_last_round,
+               "wall_s": time.perf_counter() - t, "reopen_wall_s": wall["reopen"], "phase_wall_s": wall,
+               "verdict": pack.provenance["reopen"], "rounds": log}
+        with open(args.out, "a") as f:
+            f.write(json.dumps(row) + "\n")
+        for r in log:
+            print(f"seed {seed} round {r['round']}: ran {r['time']:.3f} s ({r['wall_s']:.1f} s wall), "
+                  f"end {r['end_disp_d']:.4f} d, max {r['max_disp_d']:.4f} d, first over the tolerance at "
+                  f"{r['first_over']}, all asleep {r['all_asleep']}", flush=True)
+        v = row["verdict"]
+        print(f"seed {seed}: {'passes in round %d' % v['rounds'] if v['at_rest'] else 'fails'}; "
+              f"replay {wall['reopen']:.1f} s of {wall['total']:.1f} s wall", flush=True)
+
+
+if __name__ == "__main__":
+    main()
