@@ -34,6 +34,7 @@ from pour import pour_spec  # noqa: E402
 
 from particula_mj import spec as S  # noqa: E402
 from particula_mj.sim import protocol, settled_model  # noqa: E402
+from particula_mj.sim.cpu import FROZEN, Simulation  # noqa: E402
 from particula_mj.sim.settle import tick_steps  # noqa: E402
 
 
@@ -49,54 +50,73 @@ def scene_spec(scene: str, n: int, seed: int, amplitude: float, kind: str, frict
     return pour_spec(n, scene.removeprefix("pour-"), seed=seed, threads=1, friction=friction, protocol=protocol)
 
 
-def instrumented_replay(rounds: int, log: list, damp_repair: bool = False, stop_last: bool = False):
+def run_round(sim, k: int, stop_on_failure: bool, damp_on_failure: bool, frozen: set) -> tuple[dict, tuple]:
+    """Round ``k + 1`` of the replay over the live grains, from rest, every grain awake, until
+    ``REOPEN_TIME`` or every grain sleeps (or its first failing tick, ``stop_on_failure``;
+    damped from that tick on, ``damp_on_failure``). Returns its record (with the 10 grains that
+    moved most: index, displacement in d, height m, whether the pour had frozen it) and the
+    state it started from (qpos, act, ctrl)."""
+    m, d = sim.model, sim.data
+    live = sim.live()
+    diameter = sim.pop.diameter[live]
+    trees = m.body_treeid[sim.body[live]]
+    start = (d.qpos.copy(), d.act.copy(), d.ctrl.copy())
+    d.qvel[:] = 0.0
+    d.qacc_warmstart[:] = 0.0
+    settled_model._wake_all(m, d)
+    p0 = sim.qpos(live)[:, :3].copy()
+    t0, w0 = d.time, time.perf_counter()
+    ticks = []
+    while d.time - t0 < settled_model.REOPEN_TIME - 0.5 * m.opt.timestep:
+        sim.step(tick_steps(sim.opts))
+        disp = np.linalg.norm(sim.qpos(live)[:, :3] - p0, axis=1) / diameter
+        speed = np.linalg.norm(sim.qvel(live)[:, :3], axis=1)
+        ticks.append((float(d.time - t0), float(disp.max()), float(speed.max()), int(d.tree_awake[trees].sum())))
+        failed = disp.max() > settled_model.REOPEN_TOLERANCE
+        if damp_on_failure and sim.damping_tau is None and failed:
+            sim.set_damping(sim.opts.quench_tau)
+        if (stop_on_failure and failed) or not d.tree_awake[trees].any():
+            break
+    sim.set_damping(None)
+    over = [t for t, disp, _, _ in ticks if disp > settled_model.REOPEN_TOLERANCE]
+    top = np.argsort(disp)[::-1][:10]
+    movers = [(int(live[i]), float(disp[i]), float(p0[i, 2]), int(live[i]) in frozen) for i in top]
+    record = {"round": k + 1, "grains": len(live), "wall_s": time.perf_counter() - w0, "time": ticks[-1][0],
+              "end_disp_d": ticks[-1][1], "max_disp_d": max(t[1] for t in ticks),
+              "first_over": over[0] if over else None, "all_asleep": ticks[-1][3] == 0,
+              "passes": ticks[-1][1] <= settled_model.REOPEN_TOLERANCE, "movers": movers, "ticks": ticks}
+    return record, start
+
+
+def instrumented_replay(rounds: int, log: list, damp_repair: bool = False, stop_last: bool = False,
+                        frozen: set | None = None, thaw=None):
     """A stand-in for ``settle_for_reopening`` that runs ``rounds`` full rounds, appending to
     ``log`` one dict a round, then leaves the state the package's replay would (the start of
     the first passing round, else of the last round) and returns the package's verdict. With
     ``damp_repair``, a round that is not the last is damped (the quench's time constant) from
     its first tick with a grain beyond the tolerance to its end: its verdict is known, and
     the rest of it is a repair whose end only needs to be at rest. With ``stop_last``, the last
-    round stops at its first failing tick, as the package's does."""
+    round stops at its first failing tick, as the package's does. With ``thaw`` (the real
+    ``Simulation.thaw``, which the protocol's own call then skips), the grains the pour froze
+    stay frozen in the first round and are thawed for the others, whose verdict alone counts:
+    a repair of the surface grains only, judged on the whole pack."""
 
     def replay(sim, _rounds_the_package_would_run: int) -> dict:
-        m, d = sim.model, sim.data
-        live = sim.live()
-        diameter = sim.pop.diameter[live]
-        trees = m.body_treeid[sim.body[live]]
-        nstep = tick_steps(sim.opts)
-        starts, t_start = [], d.time
+        starts, t_start = [], sim.data.time
         for k in range(rounds):
-            starts.append((d.qpos.copy(), d.act.copy(), d.ctrl.copy()))
-            d.qvel[:] = 0.0
-            d.qacc_warmstart[:] = 0.0
-            settled_model._wake_all(m, d)
-            p0 = sim.qpos(live)[:, :3].copy()
-            t0, w0 = d.time, time.perf_counter()
-            ticks = []
-            while d.time - t0 < settled_model.REOPEN_TIME - 0.5 * m.opt.timestep:
-                sim.step(nstep)
-                disp = np.linalg.norm(sim.qpos(live)[:, :3] - p0, axis=1) / diameter
-                speed = np.linalg.norm(sim.qvel(live)[:, :3], axis=1)
-                ticks.append((float(d.time - t0), float(disp.max()), float(speed.max()),
-                              int(d.tree_awake[trees].sum())))
-                failed = disp.max() > settled_model.REOPEN_TOLERANCE
-                if damp_repair and k < rounds - 1 and sim.damping_tau is None and failed:
-                    sim.set_damping(sim.opts.quench_tau)
-                if stop_last and k == rounds - 1 and failed:
-                    break
-                if not d.tree_awake[trees].any():
-                    break
-            sim.set_damping(None)
-            over = [t for t, disp, _, _ in ticks if disp > settled_model.REOPEN_TOLERANCE]
-            log.append({"round": k + 1, "wall_s": time.perf_counter() - w0, "time": ticks[-1][0],
-                        "end_disp_d": ticks[-1][1], "max_disp_d": max(t[1] for t in ticks),
-                        "first_over": over[0] if over else None, "all_asleep": ticks[-1][3] == 0,
-                        "passes": ticks[-1][1] <= settled_model.REOPEN_TOLERANCE, "ticks": ticks})
-        verdict = next((r for r in log if r["passes"]), None)
+            if k == 1 and thaw is not None:
+                thaw(sim)
+            record, start = run_round(sim, k, stop_last and k == rounds - 1, damp_repair and k < rounds - 1,
+                                      frozen or set())
+            log.append(record)
+            starts.append(start)
+        judged = log[1:] if thaw is not None else log
+        verdict = next((r for r in judged if r["passes"]), None)
+        d = sim.data
         chosen = starts[verdict["round"] - 1] if verdict else starts[-1]
         d.qpos[:], d.act[:], d.ctrl[:] = chosen
         d.qvel[:] = 0.0
-        settled_model._wake_all(m, d)
+        settled_model._wake_all(sim.model, d)
         return {"rounds": verdict["round"] if verdict else rounds, "at_rest": verdict is not None,
                 "max_displacement_d": (verdict or log[-1])["end_disp_d"], "time": float(d.time - t_start)}
 
@@ -116,6 +136,9 @@ def main(argv=None) -> None:
     ap.add_argument("--rounds", type=int, default=2)
     ap.add_argument("--damp-repair", action="store_true",
                     help="damp a round that is not the last from its first failing tick on")
+    ap.add_argument("--repair-before-thaw", action="store_true",
+                    help="loose pours: keep the grains the pour froze frozen in the first round, thaw them for the "
+                         "rest (needs --rounds >= 2)")
     ap.add_argument("--stop-last-round", action="store_true",
                     help="stop the last round at its first failing tick, as the package does (default: run it out)")
     ap.add_argument("--out", type=Path, required=True)
@@ -123,17 +146,31 @@ def main(argv=None) -> None:
     real = protocol.settle_for_reopening
     for seed in args.seeds:
         log: list = []
-        protocol.settle_for_reopening = instrumented_replay(args.rounds, log, args.damp_repair, args.stop_last_round)
+        frozen: set = set()
+        real_thaw = Simulation.thaw
+
+        def recording_thaw(sim) -> None:
+            """The protocol's thaw: note the frozen grains; thaw unless the replay will."""
+            frozen.update(np.flatnonzero(sim.status == FROZEN).tolist())
+            if not args.repair_before_thaw:
+                real_thaw(sim)
+
+        protocol.settle_for_reopening = instrumented_replay(
+            args.rounds, log, args.damp_repair, args.stop_last_round, frozen,
+            real_thaw if args.repair_before_thaw else None)
+        Simulation.thaw = recording_thaw
         t = time.perf_counter()
         try:
             pack = protocol.build_pack(scene_spec(args.scene, args.n, seed, args.amplitude, args.kind,
-                                                           args.friction, args.protocol))
+                                                  args.friction, args.protocol))
         finally:
             protocol.settle_for_reopening = real
+            Simulation.thaw = real_thaw
         wall = pack.provenance["wall_time"]
         row = {"scene": args.scene, "n": args.n, "seed": seed, "amplitude": args.amplitude, "kind": args.kind,
                "friction": args.friction, "protocol": args.protocol, "damp_repair": args.damp_repair,
                "stop_last_round": args.stop_last_round,
+               "repair_before_thaw": args.repair_before_thaw, "frozen": len(frozen),
                "wall_s": time.perf_counter() - t, "reopen_wall_s": wall["reopen"], "phase_wall_s": wall,
                "verdict": pack.provenance["reopen"], "rounds": log}
         with open(args.out, "a") as f:

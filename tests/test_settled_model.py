@@ -58,9 +58,11 @@ def lid_run():
         wake(m, d)
 
     lid = S.Lid(enabled=True, pressure=2000.0)
+    spec = _spec("sphere", 120, protocol="compacted", lid=lid, container=S.Container(size=(1.0, 1.0, 1.0)))
+    assert settled_model.reopen_rounds(spec) == 1           # pressed: one round by default
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(settled_model, "_wake_all", recording)
-        pack = build_pack(_spec("sphere", 120, protocol="compacted", lid=lid, container=S.Container(size=(1.0, 1.0, 1.0))))
+        pack = build_pack(spec.with_value("solver.reopen_rounds", REOPEN_ROUNDS))   # the two-round path
     return pack, states
 
 
@@ -204,16 +206,18 @@ def test_the_reported_worst_grain_is_the_one_the_reopened_model_moves_most(lid_p
     assert abs(contacts - reopen["worst_contacts"]) <= 1 and reopen["worst_contacts"] >= 1
 
 
-@pytest.mark.parametrize("friction, protocol, given, rounds", [
-    (0.0, "dense", None, 1),          # frictionless and shaken: its grains never sleep again
-    (0.0, "compacted", None, 1),
-    (0.0, "loose", None, REOPEN_ROUNDS),
-    (0.5, "dense", None, REOPEN_ROUNDS),
-    (0.0, "dense", 2, 2),             # the spec's own choice wins
-    (0.5, "loose", 3, 3),
+@pytest.mark.parametrize("friction, protocol, lid, given, rounds", [
+    (0.0, "dense", False, None, 1),          # frictionless and shaken: its grains never sleep again
+    (0.0, "compacted", False, None, 1),      # pressed (protocol 'compacted' implies the lid)
+    (0.5, "compacted", False, None, 1),
+    (0.5, "loose", True, None, 1),           # a lid asked for presses a loose pour too
+    (0.0, "loose", False, None, REOPEN_ROUNDS),
+    (0.5, "dense", False, None, REOPEN_ROUNDS),
+    (0.0, "dense", False, 2, 2),             # the spec's own choice wins
+    (0.5, "loose", False, 3, 3),
 ])
-def test_replay_rounds_follow_friction_and_protocol(friction, protocol, given, rounds):
-    spec = _spec("sphere", 10, protocol)
+def test_replay_rounds_follow_friction_protocol_and_lid(friction, protocol, lid, given, rounds):
+    spec = _spec("sphere", 10, protocol, lid=S.Lid(enabled=lid))
     layer = spec.layers[0]
     spec = S.replace(spec, layers=(S.replace(layer, groups=(S.replace(layer.groups[0], friction=friction),)),),
                      solver=S.replace(spec.solver, reopen_rounds=given))
