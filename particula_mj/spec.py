@@ -372,9 +372,9 @@ class SolverSettings:
             grains slide and rattle with no friction to stop them. inf: never.
         reopen_rounds: rounds of the re-open replay that ends every pack on backend 'cpu'
             (particula_mj.sim.settled_model): 2 lets a first round repair a pack whose
-            grains move when woken; None: 1 for a pack pressed by a lid and for frictionless
-            grains that are shaken (protocol 'dense'), whose grains never fall asleep again
-            and never passed a second round, 2 otherwise.
+            grains move when woken; None: 1 for frictionless grains shaken without a lid
+            (protocol 'dense'), whose grains never fall asleep again and never passed a
+            second round, 2 otherwise.
     """
 
     preset: str = "balanced"

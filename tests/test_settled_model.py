@@ -59,10 +59,9 @@ def lid_run():
 
     lid = S.Lid(enabled=True, pressure=2000.0)
     spec = _spec("sphere", 120, protocol="compacted", lid=lid, container=S.Container(size=(1.0, 1.0, 1.0)))
-    assert settled_model.reopen_rounds(spec) == 1           # pressed: one round by default
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(settled_model, "_wake_all", recording)
-        pack = build_pack(spec.with_value("solver.reopen_rounds", REOPEN_ROUNDS))   # the two-round path
+        pack = build_pack(spec)
     return pack, states
 
 
@@ -208,9 +207,9 @@ def test_the_reported_worst_grain_is_the_one_the_reopened_model_moves_most(lid_p
 
 @pytest.mark.parametrize("friction, protocol, lid, given, rounds", [
     (0.0, "dense", False, None, 1),          # frictionless and shaken: its grains never sleep again
-    (0.0, "compacted", False, None, 1),      # pressed (protocol 'compacted' implies the lid)
-    (0.5, "compacted", False, None, 1),
-    (0.5, "loose", True, None, 1),           # a lid asked for presses a loose pour too
+    (0.0, "compacted", False, None, REOPEN_ROUNDS),   # pressed ('compacted' implies the lid): the
+    (0.0, "dense", True, None, REOPEN_ROUNDS),        # first round presses it further
+    (0.5, "compacted", False, None, REOPEN_ROUNDS),
     (0.0, "loose", False, None, REOPEN_ROUNDS),
     (0.5, "dense", False, None, REOPEN_ROUNDS),
     (0.0, "dense", False, 2, 2),             # the spec's own choice wins

@@ -27,9 +27,9 @@ therefore replays what a re-opened model does: from the final poses, zero veloci
 every grain awake, it steps up to :data:`REOPEN_TIME` (stopping once every grain sleeps
 again) and measures how far each grain moved. Where no grain moved more than
 :data:`REOPEN_TOLERANCE` of its diameter, that starting state is the pack; otherwise the state
-reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds, one for packs pressed by
-a lid and for frictionless shaken ones, :func:`reopen_rounds`; a pack that still fails is the
-state its last round started from). Earlier rounds run
+reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds, one for frictionless
+shaken packs, :func:`reopen_rounds`; a pack that still fails is the state its last round
+started from). Earlier rounds run
 their full length, since their end is the next round's start. The last round has no next
 start, so it stops after the first tick (:func:`.settle.tick_steps`) at which some grain is
 more than :data:`REOPEN_TOLERANCE` from its start: the round has failed, and the rest of its
@@ -71,12 +71,14 @@ round was also run from the same state, and gave the same verdict):
   0.97-0.99 s shorter), a pack's CPU time fell to 0.66x (0.74x in an earlier run of the same
   steps: a shared 2-core machine) and the interior porosity did not change (0.3193 +- 0.0036
   against 0.3193 +- 0.0037; the full round was not rerun for these);
-* the first round of a frictionless shaken pack or a pressed one is no repair: on two seeds of
-  the 500-grain paper pack, and on 8 packs of 300 grains under a 1000 Pa lid, every grain stayed
-  awake for its whole second and the second round failed too, as on every such pack measured,
-  so these packs run one round (:func:`reopen_rounds`): the 2500-grain paper pack at amplitude
-  0.4 lost 1002 steps (51-65 s of wall) and its interior porosity moved by at most 1e-4 over 4
-  seeds;
+* the first round of a frictionless shaken pack is no repair: on two seeds of the 500-grain
+  paper pack every grain stayed awake for its whole second and the second round failed too, as
+  on every such pack measured, so these packs run one round (:func:`reopen_rounds`): the
+  2500-grain paper pack at amplitude 0.4 lost 1002 steps (51-65 s of wall) and its interior
+  porosity moved by at most 1e-4 over 4 seeds. A pressed pack's first round is no repair either
+  (8 packs of 300 grains under 1000 Pa: every grain awake for the whole second, every second
+  round failed), but it presses the pack 1 s more, which brings its lid force closer to the
+  target; pressed packs keep two rounds;
 * the verdict rests on MuJoCo's sleeping at the preset's tolerance: the packs that pass do so
   because their grains fall asleep within a tick or two of being woken from rest. With the
   replay's sleep tolerance 10x smaller, 0 of 6 default 300-sphere pours passed (each second
@@ -108,25 +110,27 @@ spec's ``solver.reopen_rounds`` or :func:`reopen_rounds` says otherwise."""
 
 def reopen_rounds(spec) -> int:
     """Rounds of the replay for ``spec`` (a :class:`particula_mj.spec.PackSpec`):
-    ``solver.reopen_rounds`` if given; else 1 for a pack pressed by a lid (``spec.uses_lid``)
-    and for frictionless grains (every group's friction 0) that are shaken (protocol 'dense'),
-    else :data:`REOPEN_ROUNDS`.
+    ``solver.reopen_rounds`` if given; else 1 for frictionless grains (every group's friction
+    0) that are shaken without a lid (protocol 'dense'), else :data:`REOPEN_ROUNDS`.
 
     A first round that fails is a repair only if its grains fall asleep where they moved to.
-    These packs' grains never do: woken from rest, the frictionless shaken pack's grains jitter
-    in their cages for the whole second (all 500 awake, the fastest at 4-27 mm/s, on two seeds
-    of the GPU study's 500-grain pack), and a pressed pack creeps under its lid (all 300 awake
-    and 0.1-0.4 d in the second: 300 spheres and 300 Perlin grains under 1000 Pa, 4 seeds each).
-    Every second round of such packs measured failed (those 10, 16 seeds of the 500-grain pack,
-    3 log-normal 2500-grain packs), so their first round only cost time: ~1/6 of the 2500-grain
-    paper pack's (benchmarks/RESULTS.md, "The re-open replay's rounds"). Pours, frictional
-    dense packs and frictionless pours fall asleep within 0.01-0.13 s of a first round, and
-    3 of 12 300-grain pours failed it and passed the second (one failed both).
+    A frictionless shaken pack's grains never do: woken from rest they jitter in their cages
+    for the whole second (all 500 awake, the fastest at 4-27 mm/s, on two seeds of the GPU
+    study's 500-grain pack), and every second round of such packs measured failed (those two,
+    16 seeds at 500 grains, 3 log-normal 2500-grain packs), so their first round only cost
+    time: ~1/6 of the 2500-grain paper pack's (benchmarks/RESULTS.md, "The re-open replay's
+    rounds"). Pours, frictional dense packs and frictionless pours fall asleep within
+    0.01-0.13 s of a first round, and 3 of 12 300-grain pours failed it and passed the second
+    (one failed both). A pressed pack never sleeps either (it creeps under its lid, 0.1-0.4 d
+    in the second) and never passed a second round, but its first round presses it 1 s more:
+    with one round, 6 packs of 500 grains under 1000 Pa came out 0.0027 +- 0.0030 looser with a
+    lid force 0.7 +- 0.3 % further below its target, at 0.85x the CPU time; they keep two
+    (``reopen_rounds = 1`` is the faster choice there).
     """
     if spec.solver.reopen_rounds is not None:
         return spec.solver.reopen_rounds
     frictionless = all(g.friction == 0 for layer in spec.layers for g in layer.groups)
-    return 1 if spec.uses_lid or (frictionless and spec.protocol == "dense") else REOPEN_ROUNDS
+    return 1 if frictionless and spec.protocol == "dense" and not spec.uses_lid else REOPEN_ROUNDS
 
 
 def _wake_all(m: mujoco.MjModel, d: mujoco.MjData) -> None:
