@@ -406,17 +406,16 @@ deepest contact, simulated time, status); this section only reads and plots them
 are there (benchmarks/RESULTS.md, "The headline study on one GPU", says how they are made and
 what has been run). Run so far (one H200 each time, 2026-12-21, and the monodisperse 0.1 and
 0.3 on 2026-12-24): amplitudes 0, 0.2, 0.4 and 1.0 of both kinds and 0.1, 0.3 and 0.6 of the
-monodisperse one, 8 realizations each; 87 of the 88 packs at rest (monodisperse within a 9 or
-10 s cap, log-normal within 10 s). Every world of a batch has the
+monodisperse one, 8 realizations each, and the monodisperse 0.8 on 2026-12-24 too; 95 of the 96
+packs at rest (monodisperse within a 9 or 10 s cap, log-normal within 10 s). Every world of a batch has the
 grains (shapes and, for the log-normal kind, sizes) of the batch's first seed, so the intervals
 leave out the draw of the grain population (docs/validation.md). The log-normal kind ran again
 with each world's own sizes and shapes (`dense_study.py --own-libraries`, amplitudes 0 to 1 in
 steps of 0.2, 8 realizations each, all 48 at rest; one H100 on 2026-12-23 and one H200 each time
-on 2026-12-24; `benchmarks/gpu/results/study_own_libraries.csv`, the dashed series). Amplitude
-0.8 of the monodisperse kind is not run yet on the GPU. The dotted series is the same
-log-normal study on backend 'cpu' (`benchmarks/gpu/cpu_twin.py`: the GPU study's seeds, each pack
-its own grains, the preset's solver cap; 4-6 packs an amplitude, amplitudes 0-1 in steps of 0.2;
-`benchmarks/gpu/results/cpu_twin_lognormal_2500_a*.jsonl`). The sections below run the sweep
+on 2026-12-24; `benchmarks/gpu/results/study_own_libraries.csv`, the dashed series). The dotted
+series are the same studies on backend 'cpu' (`benchmarks/gpu/cpu_twin.py`: the GPU study's
+seeds, each pack its own grains, the preset's solver cap; 4-6 packs an amplitude at every GPU
+amplitude; `benchmarks/gpu/results/cpu_twin_*_2500_a*.jsonl`). The sections below run the sweep
 itself on this machine's CPU."""),
     ("code", """\
 import csv
@@ -431,14 +430,23 @@ found = [r / "study.csv" for r in RESULTS if (r / "study.csv").is_file()]
 found_own = [r / "study_own_libraries.csv" for r in RESULTS if (r / "study_own_libraries.csv").is_file()]
 
 
+# the CPU twins' files: every log-normal one; the monodisperse ones that curve_mono_2500.txt
+# pairs (the others are variants: another rest window, another solver cap)
+MONO_TWINS = ["cpu_twin_mono_2500_a0.jsonl", "cpu_twin_mono_2500_a0.1.jsonl", "cpu_twin_mono_2500_a0.2_quiet.jsonl",
+              "cpu_twin_mono_2500_a0.3.jsonl", "cpu_twin_mono_2500_a0.4_cg50_quiet.jsonl",
+              "cpu_twin_mono_2500_a0.6_quiet.jsonl", "cpu_twin_mono_2500_a0.8_quiet.jsonl",
+              "cpu_twin_mono_2500_a1.0.jsonl"]
+
+
 def twin_rows(results):
-    # the packs at rest of the log-normal study's CPU twins at the preset's solver cap, each
-    # (amplitude, seed) once
+    # the packs at rest of the study's CPU twins at the preset's solver cap, each
+    # (kind, amplitude, seed) once
     rows = {}
-    for path in sorted(results.glob("cpu_twin_lognormal_2500_a*.jsonl")):
+    paths = sorted(results.glob("cpu_twin_lognormal_2500_a*.jsonl")) + [results / f for f in MONO_TWINS]
+    for path in filter(Path.is_file, paths):
         for r in map(json.loads, filter(str.strip, open(path))):
             if r.get("status") == "ok" and r.get("iterations") is None:
-                rows.setdefault((r["amplitude"], r["seed"]), r)
+                rows.setdefault((r["kind"], r["amplitude"], r["seed"]), r)
     return list(rows.values())
 
 
@@ -462,7 +470,7 @@ def series(rows, kind, label):
         m, c = ci95([float(r["porosity_interior"]) for r in ok])
         b, bc = ci95([float(r["porosity_bulk"]) for r in ok])
         z, zc = ci95([float(r["coordination"]) for r in ok])
-        print(f"{label:22s} {a:9.2f} {len(ok):3d}/{len(sel):<3d}  {m:.4f} +- {c:.4f}           "
+        print(f"{label:26s} {a:9.2f} {len(ok):3d}/{len(sel):<3d}  {m:.4f} +- {c:.4f}           "
               f"{b:.4f} +- {bc:.4f}  {z:.2f} +- {zc:.2f}")
         amps.append(a), means.append(m), cis.append(c)
     return amps, means, cis
@@ -470,7 +478,7 @@ def series(rows, kind, label):
 
 def plot_study(rows, own_rows=(), cpu_rows=()):
     fig, ax = plt.subplots(figsize=(6.4, 5.0))
-    print(f"{'size':22s} {'amplitude':>9s} {'ok/run':>7s}  interior porosity (95% CI)  bulk porosity     coordination")
+    print(f"{'size':26s} {'amplitude':>9s} {'ok/run':>7s}  interior porosity (95% CI)  bulk porosity     coordination")
     for kind, color in (("monodisperse", "tab:blue"), ("lognormal", "tab:orange")):
         amps, means, cis = series(rows, kind, kind)
         if amps:
@@ -482,10 +490,11 @@ def plot_study(rows, own_rows=(), cpu_rows=()):
     if amps:                              # each world its own sizes and shapes; drawn a little to the right
         ax.errorbar(np.add(amps, 0.015), means, yerr=np.nan_to_num(cis), marker="D", capsize=3, color="tab:red",
                     linestyle="--", label="lognormal: this package, each world its own grains")
-    amps, means, cis = series(cpu_rows, "lognormal", "lognormal, backend cpu")
-    if amps:                              # backend 'cpu', the same seeds; drawn a little to the left
-        ax.errorbar(np.subtract(amps, 0.015), means, yerr=np.nan_to_num(cis), marker="v", capsize=3,
-                    color="tab:green", linestyle=":", label="lognormal: this package on backend 'cpu', own grains")
+    for kind, color in (("lognormal", "tab:green"), ("monodisperse", "tab:purple")):
+        amps, means, cis = series(cpu_rows, kind, f"{kind}, backend cpu")
+        if amps:                          # backend 'cpu', the same seeds; drawn a little to the left
+            ax.errorbar(np.subtract(amps, 0.015), means, yerr=np.nan_to_num(cis), marker="v", capsize=3,
+                        color=color, linestyle=":", label=f"{kind}: this package on backend 'cpu', own grains")
     ax.set_xlabel("Perlin amplitude")
     ax.set_ylabel("interior porosity")
     ax.set_title("dense frictionless packs, 2500 grains (GPU study, CPU twins)")
