@@ -15,6 +15,7 @@ leave. JSON lines in ``--out``.
     python benchmarks/reopen_rounds.py --scene pour-sphere --n 300 --seeds 0 1 2 3 4 5 --out /tmp/r.jsonl
     python benchmarks/reopen_rounds.py --scene paper --n 500 --amplitude 0.3 --seeds 4221558276 179940959 --out /tmp/p.jsonl
     python benchmarks/reopen_rounds.py --scene pour-sphere --n 5000 --seeds 0 2 --damp-repair --stop-last-round --out /tmp/d.jsonl
+    python benchmarks/reopen_rounds.py --scene shake-example --n 400 --seeds 0 1 --out /tmp/s.jsonl
 """
 
 from __future__ import annotations
@@ -40,8 +41,15 @@ from particula_mj.sim.settle import tick_steps  # noqa: E402
 
 def scene_spec(scene: str, n: int, seed: int, amplitude: float, kind: str, friction: float = 0.5,
                protocol: str = "loose") -> S.PackSpec:
-    """The pack to build: a pour of ``pour.py`` (its protocol and friction as given) or the
-    study's dense frictionless pack."""
+    """The pack to build: a pour of ``pour.py`` (its protocol and friction as given), the
+    study's dense frictionless pack, or Particula's *Shake* example made frictionless with
+    amplitude-0 grains (the issue's case; ``n`` grains)."""
+    if scene == "shake-example":    # Particula's Parameters_05_Shake.txt, frictionless, amplitude 0
+        from examples import example_spec
+
+        from particula_mj.examples import examples_dir
+
+        return example_spec(str(examples_dir() / "Parameters_05_Shake.txt"), n, seed, None, 0.0, 0.0, 1)
     if scene == "paper":
         from dense_study import paper_spec
 
@@ -125,7 +133,7 @@ def instrumented_replay(rounds: int, log: list, damp_repair: bool = False, stop_
 
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--scene", choices=("pour-sphere", "pour-perlin", "paper"), default="pour-sphere")
+    ap.add_argument("--scene", choices=("pour-sphere", "pour-perlin", "paper", "shake-example"), default="pour-sphere")
     ap.add_argument("--n", type=int, default=300)
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     ap.add_argument("--amplitude", type=float, default=0.3, help="paper scene: Perlin amplitude")

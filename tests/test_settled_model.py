@@ -230,3 +230,16 @@ def test_one_frictional_group_keeps_two_rounds():
     groups = (S.replace(g, friction=0.0), S.replace(g, name="rough", friction=0.3))
     spec = S.replace(spec, layers=(S.replace(spec.layers[0], groups=groups),))
     assert settled_model.reopen_rounds(spec) == REOPEN_ROUNDS
+
+
+def test_particulas_shake_example_keeps_two_rounds_unless_frictionless():
+    """Particula's Shake example is a dense (shaken) pack with friction 0.6: two rounds; made
+    frictionless, as issue 16 runs it, one."""
+    from particula_mj.io.particula import read_parameters
+    from particula_mj.examples import examples_dir
+
+    spec = read_parameters(examples_dir() / "Parameters_05_Shake.txt")
+    assert spec.protocol == "dense" and settled_model.reopen_rounds(spec) == REOPEN_ROUNDS
+    layers = tuple(S.replace(layer, groups=tuple(S.replace(g, friction=0.0) for g in layer.groups))
+                   for layer in spec.layers)
+    assert settled_model.reopen_rounds(S.replace(spec, layers=layers)) == 1

@@ -116,8 +116,9 @@ def reopen_rounds(spec) -> int:
     A first round that fails is a repair only if its grains fall asleep where they moved to.
     A frictionless shaken pack's grains never do: woken from rest they jitter in their cages
     for the whole second (all 500 awake, the fastest at 4-27 mm/s, on two seeds of the GPU
-    study's 500-grain pack), and every second round of such packs measured failed (those two,
-    16 seeds at 500 grains, 3 log-normal 2500-grain packs), so their first round only cost
+    study's 500-grain pack; all 400 on two seeds of Particula's Shake example made
+    frictionless), and every second round of such packs measured failed (those four, 16 seeds
+    at 500 grains, 3 log-normal 2500-grain packs), so their first round only cost
     time: ~1/6 of the 2500-grain paper pack's (benchmarks/RESULTS.md, "The re-open replay's
     rounds"). Pours, frictional dense packs and frictionless pours fall asleep within
     0.01-0.13 s of a first round, and 3 of 12 300-grain pours failed it and passed the second
