@@ -151,6 +151,11 @@ def main(argv=None) -> None:
                     help="stop the last round at its first failing tick, as the package does (default: run it out)")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
+    if args.n < 1:
+        ap.error(f"--n {args.n}: must be at least 1")
+    if args.rounds < (2 if args.repair_before_thaw else 1):
+        ap.error(f"--rounds {args.rounds}: must be at least {2 if args.repair_before_thaw else 1}"
+                 f"{' with --repair-before-thaw' if args.repair_before_thaw else ''}")
     real = protocol.settle_for_reopening
     for seed in args.seeds:
         log: list = []

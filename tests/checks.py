@@ -53,3 +53,24 @@ def assert_balanced(pack) -> dict:
         f"grain {worst} is unbalanced by {fb['residual'][worst]:.3f} of its weight "
         f"(friction carries at most {fb['friction'][worst]:.3f})")
     return {"max_excess": float(excess[worst]), "median_residual": float(np.nanmedian(fb["residual"]))}
+
+
+def grain_qpos_adr(m: mujoco.MjModel, n: int) -> tuple[list[int], np.ndarray]:
+    """The bodies of a pack model's grains ``grain0`` .. ``grain{n-1}`` and their free joints'
+    qpos addresses, (n,)."""
+    bodies = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"grain{i}") for i in range(n)]
+    return bodies, np.array([m.jnt_qposadr[m.body_jntadr[b]] for b in bodies])
+
+
+def grain_positions(d: mujoco.MjData, adr: np.ndarray) -> np.ndarray:
+    """(n, 3) the grains' positions at qpos addresses ``adr``, m."""
+    return d.qpos[adr[:, None] + np.arange(3)]
+
+
+def stepped_shift(m: mujoco.MjModel, d: mujoco.MjData, adr: np.ndarray, scale: np.ndarray,
+                  seconds: float) -> np.ndarray:
+    """(n, 3) each grain's displacement over its diameter ``scale`` (n,) while ``d`` is stepped
+    ``seconds`` of simulated time."""
+    p0 = grain_positions(d, adr).copy()
+    mujoco.mj_step(m, d, nstep=int(round(seconds / m.opt.timestep)))
+    return (grain_positions(d, adr) - p0) / scale[:, None]

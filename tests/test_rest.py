@@ -5,11 +5,10 @@ it lets come to rest."""
 import warnings
 from types import SimpleNamespace
 
-import mujoco
 import numpy as np
 import pytest
 
-from checks import assert_contained
+from checks import assert_contained, grain_qpos_adr, stepped_shift
 from particula_mj import spec as S
 from particula_mj.sim import settle as settle_mod
 from particula_mj.sim import settled_model
@@ -133,12 +132,8 @@ def reopened_drift(pack, seconds: float) -> float:
     stepped from its keyframe with every grain awake."""
     m, d = pack.to_mujoco()
     settled_model._wake_all(m, d)
-    adr = np.array([m.jnt_qposadr[m.body_jntadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"grain{i}")]]
-                    for i in range(pack.n)])
-    p0 = d.qpos[adr[:, None] + np.arange(3)].copy()
-    mujoco.mj_step(m, d, nstep=int(round(seconds / m.opt.timestep)))
-    moved = np.linalg.norm(d.qpos[adr[:, None] + np.arange(3)] - p0, axis=1)
-    return float((moved / pack.scale).max())
+    _, adr = grain_qpos_adr(m, pack.n)
+    return float(np.linalg.norm(stepped_shift(m, d, adr, pack.scale, seconds), axis=1).max())
 
 
 def test_a_jammed_frictionless_pack_comes_to_rest_in_balance():

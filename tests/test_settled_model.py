@@ -10,6 +10,7 @@ import mujoco
 import numpy as np
 import pytest
 
+from checks import grain_positions, grain_qpos_adr, stepped_shift
 from particula_mj import spec as S
 from particula_mj.pack import Pack
 from particula_mj.sim import protocol, settled_model
@@ -70,24 +71,15 @@ def lid_pack(lid_run):
     return lid_run[0]
 
 
-def _grain_qpos_adr(m, n):
-    bodies = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"grain{i}") for i in range(n)]
-    return bodies, np.array([m.jnt_qposadr[m.body_jntadr[b]] for b in bodies])
-
-
-def _positions(d, adr):
-    return d.qpos[adr[:, None] + np.arange(3)]
-
-
 def _check_reopens_at_rest(pack):
     m, d = pack.to_mujoco()
     assert m.nkey == 1 and mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_KEY, 0) == KEYFRAME
-    bodies, adr = _grain_qpos_adr(m, pack.n)
+    bodies, adr = grain_qpos_adr(m, pack.n)
     # the keyframe is the pack: final poses (w x y z), no parking, no gravity compensation, contacts on
-    np.testing.assert_allclose(_positions(d, adr), pack.position, atol=1e-12)
+    np.testing.assert_allclose(grain_positions(d, adr), pack.position, atol=1e-12)
     raw = mujoco.MjData(m)               # the keyframe alone: MJCF's 6 significant digits
     mujoco.mj_resetDataKeyframe(m, raw, 0)
-    np.testing.assert_allclose(_positions(raw, adr), pack.position, atol=1e-6 * np.abs(pack.position).max())
+    np.testing.assert_allclose(grain_positions(raw, adr), pack.position, atol=1e-6 * np.abs(pack.position).max())
     quat = d.qpos[adr[:, None] + 3 + np.arange(4)]
     np.testing.assert_allclose(np.abs(np.einsum("ij,ij->i", quat, pack.quaternion)), 1.0, atol=1e-9)
     assert np.all(m.body_gravcomp[bodies] == 0)
@@ -95,9 +87,7 @@ def _check_reopens_at_rest(pack):
     assert np.all(m.geom_contype[geoms] == 1) and np.all(m.geom_conaffinity[geoms] == 1)
     assert np.all(d.qvel == 0)
     # and it stays at rest: 1 s of simulation moves no grain more than 1 % of its diameter
-    p0 = _positions(d, adr).copy()
-    mujoco.mj_step(m, d, nstep=int(round(1.0 / m.opt.timestep)))
-    moved = np.linalg.norm(_positions(d, adr) - p0, axis=1) / pack.scale
+    moved = np.linalg.norm(stepped_shift(m, d, adr, pack.scale, 1.0), axis=1)
     assert moved.max() < 0.01, moved.max()
     return m, d
 
@@ -138,10 +128,8 @@ def test_pressed_pack_keeps_its_lid_where_it_ended(lid_pack):
     act = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, "lid")
     assert d.ctrl[act] < 0            # still pressing down
     reopen = lid_pack.provenance["reopen"]
-    _, adr = _grain_qpos_adr(m, lid_pack.n)
-    p0 = _positions(d, adr).copy()
-    mujoco.mj_step(m, d, nstep=int(round(1.0 / m.opt.timestep)))
-    moved = float((np.linalg.norm(_positions(d, adr) - p0, axis=1) / lid_pack.scale).max())
+    _, adr = grain_qpos_adr(m, lid_pack.n)
+    moved = float(np.linalg.norm(stepped_shift(m, d, adr, lid_pack.scale, 1.0), axis=1).max())
     assert reopen["at_rest"] == (reopen["max_displacement_d"] <= REOPEN_TOLERANCE)
     assert (moved < 0.01) or not reopen["at_rest"]
 
@@ -170,10 +158,8 @@ def test_the_stored_model_creeps_as_reported(lid_pack):
     parameters have 6 significant digits)."""
     reopen = lid_pack.provenance["reopen"]
     m, d = lid_pack.to_mujoco()
-    _, adr = _grain_qpos_adr(m, lid_pack.n)
-    p0 = _positions(d, adr).copy()
-    mujoco.mj_step(m, d, nstep=int(round(reopen["round_time"] / m.opt.timestep)))
-    moved = float((np.linalg.norm(_positions(d, adr) - p0, axis=1) / lid_pack.scale).max())
+    _, adr = grain_qpos_adr(m, lid_pack.n)
+    moved = float(np.linalg.norm(stepped_shift(m, d, adr, lid_pack.scale, reopen["round_time"]), axis=1).max())
     assert moved == pytest.approx(reopen["max_displacement_d"], rel=0.05)
 
 
@@ -192,14 +178,12 @@ def test_the_reported_worst_grain_is_the_one_the_reopened_model_moves_most(lid_p
     ~0 may flip with the rounding)."""
     reopen = lid_pack.provenance["reopen"]
     m, d = lid_pack.to_mujoco()
-    bodies, adr = _grain_qpos_adr(m, lid_pack.n)
+    bodies, adr = grain_qpos_adr(m, lid_pack.n)
     mujoco.mj_forward(m, d)
     touching = d.contact.dist <= 0.0
     ends = np.concatenate([m.geom_bodyid[d.contact.geom1[touching]], m.geom_bodyid[d.contact.geom2[touching]]])
     contacts = int((ends == bodies[reopen["worst_grain"]]).sum())
-    p0 = _positions(d, adr).copy()
-    mujoco.mj_step(m, d, nstep=int(round(reopen["round_time"] / m.opt.timestep)))
-    shift = (_positions(d, adr) - p0) / lid_pack.scale[:, None]
+    shift = stepped_shift(m, d, adr, lid_pack.scale, reopen["round_time"])
     assert int(np.argmax(np.linalg.norm(shift, axis=1))) == reopen["worst_grain"]
     assert shift[reopen["worst_grain"], 2] == pytest.approx(reopen["worst_dz_d"], abs=0.05 * reopen["max_displacement_d"])
     assert abs(contacts - reopen["worst_contacts"]) <= 1 and reopen["worst_contacts"] >= 1
