@@ -28,6 +28,12 @@ a setting gives another realization of the pack. The reference is therefore also
 with a 95 % confidence interval (Welch's t); a preset whose interval contains 0 has an error
 not distinguishable from zero at that number of seeds (the table marks it ``~0``).
 
+**The frontier** (``--part frontier``): 'balanced' with its timestep 1.4-2.8 times longer (the
+contact time constant a fixed number of those timesteps, so the overlap grows with the
+timestep squared), beside 'fast', 'balanced' and the reference, each over ``--seeds`` seeds in
+one run, so that the cost ratios are measured side by side; the report fits the porosity
+error against the factor squared and says where it reaches 0.005.
+
 Cost is the CPU time of the process building the pack (``time.process_time``; MuJoCo steps
 on one thread), which a shared machine's load inflates far less than wall time; wall time is
 recorded too. Runs are cached in the JSON file (``--json``), keyed by scene, variant and seed, so parts can
@@ -38,6 +44,8 @@ report can be rebuilt without rerunning::
     python benchmarks/accuracy_cost.py --part presets         # the presets over 5 seeds a scene
     python benchmarks/accuracy_cost.py --part variants        # the one-knob sweep (seed 0)
     python benchmarks/accuracy_cost.py --part report          # table, JSON, benchmarks/accuracy_cost.png
+    python benchmarks/accuracy_cost.py --part frontier --n 500 --scenes spheres perlin0.2 --seeds 6 --max-time 5 \
+        --json benchmarks/issue16/accuracy_frontier_500.json [--reverse]   # 'balanced', longer timesteps
 
 ``--part all`` runs everything in one process. A run that fails (diverges, or does not come to
 rest within ``--max-time`` simulated seconds) is recorded with its wall time and reason.
@@ -208,6 +216,29 @@ VARIANTS = {
 }
 PRESET_VARIANTS = ("preset fast", "preset balanced", "preset accurate")
 """Variants run over ``--seeds`` seeds and ranked on statistics (:func:`ranked`)."""
+
+
+def _balanced_dt(factor: float, solref_steps: float | None = None):
+    """Today's 'balanced' preset with its timestep ``factor`` times longer and its contact
+    time constant ``solref_steps`` of those timesteps (None: balanced's number)."""
+    def f(spec, d_min):
+        b = PRESETS["balanced"]
+        dt = factor * b.dt_fraction * _t(d_min)
+        return _solver(spec, timestep=dt, solref_timeconst=(solref_steps or b.solref_steps) * dt)
+    return f
+
+
+FRONTIER = {
+    "balanced dt x1.4": (1.4, _balanced_dt(1.4)),
+    "balanced dt x2": (2.0, _balanced_dt(2.0)),
+    "balanced dt x2 solref 2": (2.0, _balanced_dt(2.0, 2.0)),
+    "balanced dt x2.8": (2.8, _balanced_dt(2.8)),
+}
+"""The cost-error frontier (``--part frontier``): 'balanced' with a longer timestep (and so a
+longer contact time constant, the overlap's scale), each over ``--seeds`` seeds beside the
+presets. {name: (timestep factor, variant)}. (At 4x, 'fast''s timestep, 1000 Perlin grains of
+amplitude 0.2 did not come to rest in 10 s simulated: fastest grain 0.49 m/s.)"""
+
 SHAPE_ONLY = ("hull cap 16", "hull cap 64")
 """Variants that only matter for mesh grains (skipped for sphere scenes)."""
 
@@ -291,13 +322,19 @@ def run_part(part: str, args, path: Path) -> None:
         todo += [(s, v, 0) for v in args.variants for s in args.scenes if applies(v, s)]
     if part in ("presets", "all"):
         todo += [(s, v, seed) for seed in range(args.seeds) for v in PRESET_VARIANTS for s in args.scenes]
+    if part == "frontier":
+        todo += [(s, v, seed) for seed in range(args.seeds) for v in ("reference", "preset balanced", "preset fast",
+                                                                      *FRONTIER) for s in args.scenes]
+        if args.reverse:     # a second process working from the other end (the cache skips what is done)
+            todo.reverse()
     for scene, variant, seed in todo:
         k = key(scene, variant, seed, args.n)
         if k in load_cache(path) and not args.force:
             continue
         spec = scene_spec(scene, args.n, seed, max_time=args.max_time)
         d_min = float(plan_population(spec).diameter.min())
-        spec = reference(spec, d_min) if variant == "reference" else VARIANTS[variant](spec, d_min)
+        make = FRONTIER[variant][1] if variant in FRONTIER else VARIANTS.get(variant)
+        spec = reference(spec, d_min) if variant == "reference" else make(spec, d_min)
         try:
             row = measure(spec, args.wall_band)
         except Exception:  # analysis failure: record, continue
@@ -405,7 +442,7 @@ def ranked(runs: dict, n: int, scenes, variants=PRESET_VARIANTS) -> dict:
 def print_ranked(rank: dict, scenes) -> None:
     base = rank.get("preset balanced", {}).get("worst", {}).get("cpu_s", math.nan)
     print("\npresets ranked on statistics: interior porosity, mean over seeds - reference mean, 95 % CI (Welch)")
-    print(f"{'variant':16} {'CPU x bal':>9}  " + "  ".join(f"{s:>28}" for s in scenes) + "   worst |d| (bound)")
+    print(f"{'variant':24} {'CPU x bal':>9}  " + "  ".join(f"{s:>28}" for s in scenes) + "   worst |d| (bound)")
     for v, per in rank.items():
         cells = []
         for s in scenes:
@@ -416,7 +453,7 @@ def print_ranked(rank: dict, scenes) -> None:
             mark = "" if p["zero_excluded"] else " ~0"
             cells.append(f"{p['diff']:+.4f} [{p['low']:+.4f},{p['high']:+.4f}]{mark:3}".rjust(28))
         w = per["worst"]
-        print(f"{v:16} {w['cpu_s'] / base:9.2f}  " + "  ".join(cells) + f"   {w['abs_diff']:.4f} ({w['bound']:.4f})")
+        print(f"{v:24} {w['cpu_s'] / base:9.2f}  " + "  ".join(cells) + f"   {w['abs_diff']:.4f} ({w['bound']:.4f})")
     print("(~0: the interval contains 0 - the error is not distinguishable from zero at this number of seeds)")
 
 
@@ -466,6 +503,36 @@ def report(path: Path, args) -> None:
     print(f"\nwrote {path} and {args.plot}")
 
 
+def frontier_report(path: Path, args) -> None:
+    """The frontier's table (:func:`ranked` over the presets and :data:`FRONTIER`, CPU x the
+    same run's 'balanced') and, per scene, a least-squares line of the porosity error against
+    the timestep factor squared (the overlap's scale at a fixed number of steps per contact
+    time constant), with the factor at which that line reaches an error of 0.005."""
+    runs = load_cache(path)
+    names = ("preset balanced", "preset fast", *FRONTIER)
+    rank = ranked(runs, args.n, args.scenes, names)
+    print(f"\nN = {args.n} grains per scene, interior band {args.wall_band} d, {args.seeds} seeds a variant")
+    print_ranked(rank, args.scenes)
+    factor = {"preset balanced": 1.0, **{k: f for k, (f, _) in FRONTIER.items() if "solref" not in k}}
+    fits = {}
+    for s in args.scenes:
+        pts = [(factor[v] ** 2, rank[v][s]["phi"]["diff"]) for v in factor if "phi" in rank[v].get(s, {})]
+        if len(pts) < 3:
+            continue
+        x, y = np.array(pts).T
+        slope, intercept = np.polyfit(x, y, 1)
+        reach = math.sqrt(max(0.0, (math.copysign(0.005, slope) - intercept) / slope)) if slope else math.inf
+        cost = {v: rank[v][s]["cpu_s"] / rank["preset balanced"][s]["cpu_s"] for v in factor if v in rank}
+        fits[s] = {"slope_per_factor2": float(slope), "intercept": float(intercept), "factor_at_0.005": reach,
+                   "cpu_x_balanced": cost}
+        print(f"{s:13} error = {intercept:+.4f} {slope:+.4f} x factor^2; |error| 0.005 at factor {reach:.2f}; "
+              "CPU x balanced: " + ", ".join(f"{factor[v]:g}: {c:.2f}" for v, c in cost.items()))
+    data = json.loads(path.read_text())
+    data["frontier"] = {"ranked": rank, "fits": fits, "n": args.n, "scenes": list(args.scenes), "seeds": args.seeds}
+    path.write_text(json.dumps(data, indent=1, default=float))
+    print(f"\nwrote {path}")
+
+
 def plot(table: list[dict], sd_phi: float, sd_z: float, out: Path) -> None:
     import matplotlib
 
@@ -506,7 +573,8 @@ def plot(table: list[dict], sd_phi: float, sd_z: float, out: Path) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--part", choices=("all", "reference", "variants", "presets", "report"), default="all")
+    ap.add_argument("--part", choices=("all", "reference", "variants", "presets", "frontier", "report", "frontier-report"),
+                    default="all")
     ap.add_argument("--n", type=int, default=300, help="grains per scene")
     ap.add_argument("--scenes", nargs="+", default=list(SCENES), choices=SCENES)
     ap.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS), metavar="VARIANT")
@@ -517,12 +585,15 @@ def main() -> None:
     ap.add_argument("--json", default=str(HERE / "accuracy_cost.json"))
     ap.add_argument("--plot", default=str(HERE / "accuracy_cost.png"))
     ap.add_argument("--force", action="store_true", help="rerun cached runs")
+    ap.add_argument("--reverse", action="store_true", help="--part frontier: run its list from the end")
     args = ap.parse_args()
     path = Path(args.json)
-    if args.part != "report":
+    if args.part not in ("report", "frontier-report"):
         run_part(args.part, args, path)
     if args.part in ("all", "report", "variants", "presets"):
         report(path, args)
+    if args.part in ("frontier", "frontier-report"):
+        frontier_report(path, args)
 
 
 if __name__ == "__main__":

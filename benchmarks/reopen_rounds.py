@@ -3,10 +3,15 @@
 Builds packs (``pour.py``'s loose pours of spheres or Perlin grains, or the GPU study's
 frictionless dense pack, ``dense_study.paper_spec``) with the replay of
 :mod:`particula_mj.sim.settled_model` replaced by an instrumented one that runs every round
-to its end (``REOPEN_TIME``, or until every grain sleeps: no early stop on failure, unless
-``--stop-last-round``; ``--damp-repair`` damps a failed first round from its first failing
-tick, to see whether a damped repair ends sooner) and records after every tick the worst grain's displacement from the round's start (in
-diameters), the fastest grain's speed (m/s) and the awake grains. Per round it prints the
+to its end (the last round: ``REOPEN_TIME``, or until every grain sleeps, no early stop on
+failure unless ``--stop-last-round``; a round before it as the package runs it: once it has
+failed and run ``SLEEPING_REPAIR_TIME``, a repair with sleeping off until the settle rule says
+at rest, then sleeping on until every grain sleeps, or with ``--sleep-on-repair`` as it was
+run until the twentieth session, sleeping on throughout; ``--damp-repair`` damps a failed first round from its first failing
+tick, to see whether a damped repair ends sooner; ``--refreeze-after S`` thaws a loose pour's frozen bed, steps it S s, freezes again
+the grains buried and at rest, settles the rest and thaws, before the replay) and records
+after every tick the worst grain's displacement from the round's start (in diameters), the
+fastest grain's speed (m/s) and the awake grains. Per round it prints the
 first tick at which some grain is beyond ``REOPEN_TOLERANCE``, where the round ended and
 its wall time; per seed, the verdict the package's replay reaches (passes in round 1,
 passes in round 2, fails). The pack goes on from the state the package's replay would
@@ -16,6 +21,7 @@ leave. JSON lines in ``--out``.
     python benchmarks/reopen_rounds.py --scene paper --n 500 --amplitude 0.3 --seeds 4221558276 179940959 --out /tmp/p.jsonl
     python benchmarks/reopen_rounds.py --scene pour-sphere --n 5000 --seeds 0 2 --damp-repair --stop-last-round --out /tmp/d.jsonl
     python benchmarks/reopen_rounds.py --scene shake-example --n 400 --seeds 0 1 --out /tmp/s.jsonl
+    python benchmarks/reopen_rounds.py --scene pour-sphere --n 5000 --seeds 0 --stop-last-round --sleep-on-repair --out /tmp/o.jsonl
 """
 
 from __future__ import annotations
@@ -26,6 +32,7 @@ import sys
 import time
 from pathlib import Path
 
+import mujoco
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -35,8 +42,10 @@ from pour import pour_spec  # noqa: E402
 
 from particula_mj import spec as S  # noqa: E402
 from particula_mj.sim import protocol, settled_model  # noqa: E402
+from particula_mj.sim.burial import buried_at_rest  # noqa: E402
 from particula_mj.sim.cpu import FROZEN, Simulation  # noqa: E402
-from particula_mj.sim.settle import tick_steps  # noqa: E402
+from particula_mj.sim.rest import MeanSpeedWindow, rest_speed  # noqa: E402
+from particula_mj.sim.settle import SETTLE_CHECKS, set_sleep, settle, tick_steps  # noqa: E402
 
 
 def scene_spec(scene: str, n: int, seed: int, amplitude: float, kind: str, friction: float = 0.5,
@@ -58,10 +67,15 @@ def scene_spec(scene: str, n: int, seed: int, amplitude: float, kind: str, frict
     return pour_spec(n, scene.removeprefix("pour-"), seed=seed, threads=1, friction=friction, protocol=protocol)
 
 
-def run_round(sim, k: int, stop_on_failure: bool, damp_on_failure: bool, frozen: set) -> tuple[dict, tuple]:
+def run_round(sim, k: int, stop_on_failure: bool, damp_on_failure: bool, frozen: set,
+              repair: bool = False) -> tuple[dict, tuple]:
     """Round ``k + 1`` of the replay over the live grains, from rest, every grain awake, until
     ``REOPEN_TIME`` or every grain sleeps (or its first failing tick, ``stop_on_failure``;
-    damped from that tick on, ``damp_on_failure``). Returns its record (with the 10 grains that
+    damped from that tick on, ``damp_on_failure``); with ``repair`` (a round before the last,
+    as the package runs it) a round that has failed and is still going after
+    ``SLEEPING_REPAIR_TIME`` goes on with sleeping off until the settle rule says at rest
+    (``SETTLE_CHECKS`` ticks in a row below the settle speed; under a lid, the rest of the
+    second), then with sleeping on until every grain sleeps. Returns its record (with the 10 grains that
     moved most: index, displacement in d, height m, whether the pour had frozen it) and the
     state it started from (qpos, act, ctrl)."""
     m, d = sim.model, sim.data
@@ -75,6 +89,10 @@ def run_round(sim, k: int, stop_on_failure: bool, damp_on_failure: bool, frozen:
     p0 = sim.qpos(live)[:, :3].copy()
     t0, w0 = d.time, time.perf_counter()
     ticks = []
+    calm = 0
+    window = MeanSpeedWindow(tick_steps(sim.opts) * sim.opts.timestep)
+    until_rest = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "lid") < 0
+    phase, judged_failed = settled_model.JUDGE, False
     while d.time - t0 < settled_model.REOPEN_TIME - 0.5 * m.opt.timestep:
         sim.step(tick_steps(sim.opts))
         disp = np.linalg.norm(sim.qpos(live)[:, :3] - p0, axis=1) / diameter
@@ -83,9 +101,23 @@ def run_round(sim, k: int, stop_on_failure: bool, damp_on_failure: bool, frozen:
         failed = disp.max() > settled_model.REOPEN_TOLERANCE
         if damp_on_failure and sim.damping_tau is None and failed:
             sim.set_damping(sim.opts.quench_tau)
+        if phase == settled_model.REPAIR:
+            if until_rest:
+                vmean = window.update(live, sim.qpos(live)[:, :3], d.time)
+                calm = calm + 1 if rest_speed(speed.max(), vmean) < sim.opts.settle_speed else 0
+                if calm >= SETTLE_CHECKS:
+                    phase = settled_model.DOZE
+                    set_sleep(sim, True)
+            continue
         if (stop_on_failure and failed) or not d.tree_awake[trees].any():
             break
+        judged_failed = judged_failed or failed
+        if (repair and judged_failed and phase == settled_model.JUDGE
+                and d.time - t0 >= settled_model.SLEEPING_REPAIR_TIME - 0.5 * m.opt.timestep):
+            phase = settled_model.REPAIR
+            set_sleep(sim, False)
     sim.set_damping(None)
+    set_sleep(sim, True)
     over = [t for t, disp, _, _ in ticks if disp > settled_model.REOPEN_TOLERANCE]
     top = np.argsort(disp)[::-1][:10]
     movers = [(int(live[i]), float(disp[i]), float(p0[i, 2]), int(live[i]) in frozen) for i in top]
@@ -97,7 +129,7 @@ def run_round(sim, k: int, stop_on_failure: bool, damp_on_failure: bool, frozen:
 
 
 def instrumented_replay(rounds: int, log: list, damp_repair: bool = False, stop_last: bool = False,
-                        frozen: set | None = None, thaw=None):
+                        frozen: set | None = None, thaw=None, sleep_on_repair: bool = False):
     """A stand-in for ``settle_for_reopening`` that runs ``rounds`` full rounds, appending to
     ``log`` one dict a round, then leaves the state the package's replay would (the start of
     the first passing round, else of the last round) and returns the package's verdict. With
@@ -115,7 +147,7 @@ def instrumented_replay(rounds: int, log: list, damp_repair: bool = False, stop_
             if k == 1 and thaw is not None:
                 thaw(sim)
             record, start = run_round(sim, k, stop_last and k == rounds - 1, damp_repair and k < rounds - 1,
-                                      frozen or set())
+                                      frozen or set(), k < rounds - 1 and not sleep_on_repair)
             log.append(record)
             starts.append(start)
         judged = log[1:] if thaw is not None else log
@@ -129,6 +161,27 @@ def instrumented_replay(rounds: int, log: list, damp_repair: bool = False, stop_
                 "max_displacement_d": (verdict or log[-1])["end_disp_d"], "time": float(d.time - t_start)}
 
     return replay
+
+
+def thaw_load_refreeze(sim, thaw, load_time: float) -> dict:
+    """Thaw the pour's frozen bed, let it take the full pile's load for ``load_time`` s (every
+    grain live, sleeping off), freeze again the grains buried and at rest by the pour's rule
+    (one check), settle the live ones (sleeping off, the settle rule, at most 1 s), thaw."""
+    w0, t0 = time.perf_counter(), sim.data.time
+    thaw(sim)
+    set_sleep(sim, False)
+    sim.step(max(1, int(round(load_time / sim.opts.timestep))))
+    again = buried_at_rest(sim, sim.opts.freeze_depth)
+    if len(again):
+        sim.freeze(again)
+    w1, t1 = time.perf_counter(), sim.data.time
+    out = settle(sim, 0.0, 1.0, "refreeze", on_tick=lambda s: set_sleep(s, False))
+    w2 = time.perf_counter()
+    thaw(sim)
+    set_sleep(sim, True)
+    return {"refrozen": len(again), "load_wall_s": w1 - w0, "settle_wall_s": w2 - w1, "settle_time": out.time,
+            "settled": out.at_rest, "wall_s": time.perf_counter() - w0, "time": sim.data.time - t0,
+            "load_time": t1 - t0}
 
 
 def main(argv=None) -> None:
@@ -147,6 +200,12 @@ def main(argv=None) -> None:
     ap.add_argument("--repair-before-thaw", action="store_true",
                     help="loose pours: keep the grains the pour froze frozen in the first round, thaw them for the "
                          "rest (needs --rounds >= 2)")
+    ap.add_argument("--sleep-on-repair", action="store_true",
+                    help="run the rounds before the last as the package did until the twentieth session: sleeping "
+                         "on, ending once every grain sleeps (default: sleeping off, ending by the settle rule)")
+    ap.add_argument("--refreeze-after", type=float, default=None,
+                    help="loose pours: at the thaw, step this many s with every grain live, refreeze the buried grains "
+                         "at rest, settle the rest, then thaw")
     ap.add_argument("--stop-last-round", action="store_true",
                     help="stop the last round at its first failing tick, as the package does (default: run it out)")
     ap.add_argument("--out", type=Path, required=True)
@@ -156,21 +215,30 @@ def main(argv=None) -> None:
     if args.rounds < (2 if args.repair_before_thaw else 1):
         ap.error(f"--rounds {args.rounds}: must be at least {2 if args.repair_before_thaw else 1}"
                  f"{' with --repair-before-thaw' if args.repair_before_thaw else ''}")
+    if args.refreeze_after is not None and args.refreeze_after <= 0:
+        ap.error(f"--refreeze-after {args.refreeze_after}: must be > 0 s")
+    if args.refreeze_after is not None and args.repair_before_thaw:
+        ap.error("--refreeze-after and --repair-before-thaw: choose one")
     real = protocol.settle_for_reopening
     for seed in args.seeds:
         log: list = []
         frozen: set = set()
         real_thaw = Simulation.thaw
 
+        refreeze: dict = {}
+
         def recording_thaw(sim) -> None:
-            """The protocol's thaw: note the frozen grains; thaw unless the replay will."""
+            """The protocol's thaw: note the frozen grains; thaw unless the replay will (with
+            ``--refreeze-after``: thaw, load, refreeze, settle, thaw)."""
             frozen.update(np.flatnonzero(sim.status == FROZEN).tolist())
-            if not args.repair_before_thaw:
+            if args.refreeze_after is not None and frozen:
+                refreeze.update(thaw_load_refreeze(sim, real_thaw, args.refreeze_after))
+            elif not args.repair_before_thaw:
                 real_thaw(sim)
 
         protocol.settle_for_reopening = instrumented_replay(
             args.rounds, log, args.damp_repair, args.stop_last_round, frozen,
-            real_thaw if args.repair_before_thaw else None)
+            real_thaw if args.repair_before_thaw else None, args.sleep_on_repair)
         Simulation.thaw = recording_thaw
         t = time.perf_counter()
         try:
@@ -182,7 +250,8 @@ def main(argv=None) -> None:
         wall = pack.provenance["wall_time"]
         row = {"scene": args.scene, "n": args.n, "seed": seed, "amplitude": args.amplitude, "kind": args.kind,
                "friction": args.friction, "protocol": args.protocol, "damp_repair": args.damp_repair,
-               "stop_last_round": args.stop_last_round,
+               "stop_last_round": args.stop_last_round, "sleep_on_repair": args.sleep_on_repair,
+               "refreeze_after": args.refreeze_after, "refreeze": refreeze,
                "repair_before_thaw": args.repair_before_thaw, "frozen": len(frozen),
                "wall_s": time.perf_counter() - t, "reopen_wall_s": wall["reopen"], "phase_wall_s": wall,
                "verdict": pack.provenance["reopen"], "rounds": log}
@@ -193,6 +262,8 @@ def main(argv=None) -> None:
                   f"end {r['end_disp_d']:.4f} d, max {r['max_disp_d']:.4f} d, first over the tolerance at "
                   f"{r['first_over']}, all asleep {r['all_asleep']}", flush=True)
         v = row["verdict"]
+        if refreeze:
+            print(f"seed {seed} refreeze: {refreeze}", flush=True)
         print(f"seed {seed}: {'passes in round %d' % v['rounds'] if v['at_rest'] else 'fails'}; "
               f"replay {wall['reopen']:.1f} s of {wall['total']:.1f} s wall", flush=True)
 

@@ -15,7 +15,10 @@ from particula_mj import spec as S
 from particula_mj.pack import Pack
 from particula_mj.sim import protocol, settled_model
 from particula_mj.sim.protocol import build_pack
-from particula_mj.sim.settled_model import KEYFRAME, REOPEN_ROUNDS, REOPEN_TIME, REOPEN_TOLERANCE
+from particula_mj.sim.cpu import Simulation
+from particula_mj.sim.settle import SETTLE_CHECKS, TICK_SECONDS
+from particula_mj.sim.settled_model import (KEYFRAME, REOPEN_ROUNDS, REOPEN_TIME, REOPEN_TOLERANCE,
+                                            SLEEPING_REPAIR_TIME)
 
 D = 0.01
 
@@ -103,7 +106,8 @@ def test_perlin_pack_reopens_settled(perlin_pack, tmp_path):
 
 def test_a_passing_replay_keeps_the_state_it_started_from(perlin_run):
     """A pack at rest by the replay is the state the passing round started from, bit for bit
-    (a passing round is never cut short: it runs REOPEN_TIME or until every grain sleeps)."""
+    (a passing round is never cut short: it runs REOPEN_TIME, until every grain sleeps or, a
+    repair, until the settle rule says at rest)."""
     pack, entry = perlin_run
     reopen = pack.provenance["reopen"]
     assert reopen["at_rest"] and reopen["rounds"] == 1      # measured: passes in round 1
@@ -150,6 +154,54 @@ def test_a_failed_replay_stops_once_its_verdict_is_known(lid_run):
     assert len(states) == REOPEN_ROUNDS + 1                       # each round's start, then the end
     np.testing.assert_array_equal(states[-1], states[REOPEN_ROUNDS - 1])
     assert not np.array_equal(states[-1], states[0])
+
+
+def test_a_long_repair_runs_with_sleeping_off_until_the_pack_is_at_rest(monkeypatch):
+    """A round before the last that fails is a repair: for SLEEPING_REPAIR_TIME it runs with
+    sleeping on, as the re-opened model would, then with sleeping off until the settle rule
+    says at rest (SETTLE_CHECKS ticks in a row), then with sleeping on until every grain
+    sleeps, well before REOPEN_TIME; the last round runs with sleeping on throughout. The
+    300-sphere pour of benchmarks/pour.py (friction 0.5, walls too), seed 3, fails its first
+    round (measured: its repair took 0.14 s and the second round passed)."""
+    group = S.GrainGroup(shape=S.GrainShape(kind="sphere"), size=S.SizeDistribution(kind="constant", diameter=D),
+                         friction=0.5)
+    spec = S.PackSpec(grain_count=300, seed=3, layers=(S.Layer(groups=(group,), rest_time=0.2),),
+                      container=S.Container(kind="box", size=(1.0, 1.0, 1.0), friction=0.5),
+                      solver=S.SolverSettings(threads=1))
+    flags: list[list[bool]] = []
+    replaying = []
+    step, wake, replay = Simulation.step, settled_model._wake_all, protocol.settle_for_reopening
+
+    def recording_step(self, nstep):
+        if replaying:
+            flags[-1].append(bool(self.model.opt.enableflags & int(mujoco.mjtEnableBit.mjENBL_SLEEP)))
+        return step(self, nstep)
+
+    def recording_wake(m, d):
+        flags.append([])                 # a round starts (and, last, the replay ends)
+        wake(m, d)
+
+    def recording_replay(sim, rounds):
+        replaying.append(True)
+        return replay(sim, rounds)
+
+    monkeypatch.setattr(Simulation, "step", recording_step)
+    monkeypatch.setattr(settled_model, "_wake_all", recording_wake)
+    monkeypatch.setattr(protocol, "settle_for_reopening", recording_replay)
+    pack = build_pack(spec)
+    reopen = pack.provenance["reopen"]
+    assert reopen["rounds"] == 2 and reopen["at_rest"]
+    repair, last, after = flags
+    timestep = pack.provenance["solver"]["timestep"]
+    tick = max(1, round(TICK_SECONDS / timestep)) * timestep
+    on = round(SLEEPING_REPAIR_TIME / tick)
+    assert repair[:on] == [True] * on                     # the first 0.1 s: as re-opened
+    off = repair[on:].index(True) if True in repair[on:] else len(repair) - on
+    assert off >= SETTLE_CHECKS and not any(repair[on:on + off])
+    assert repair[on + off:] and all(repair[on + off:])  # dozing: sleeping on again
+    assert last and all(last) and not after
+    assert len(repair) * tick == pytest.approx(reopen["time"] - reopen["round_time"], abs=0.5 * timestep)
+    assert len(repair) * tick < 0.5 * REOPEN_TIME
 
 
 def test_the_stored_model_creeps_as_reported(lid_pack):

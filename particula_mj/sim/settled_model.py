@@ -24,13 +24,29 @@ be out of balance: it fell asleep while creeping below the sleep tolerance. A re
 model starts with every grain awake and zero velocity, and such a grain moves on (measured:
 1.3 % of its diameter in 25 ms, on an 80-grain Perlin pour). :func:`settle_for_reopening`
 therefore replays what a re-opened model does: from the final poses, zero velocities and
-every grain awake, it steps up to :data:`REOPEN_TIME` (stopping once every grain sleeps
-again) and measures how far each grain moved. Where no grain moved more than
+every grain awake, it steps up to :data:`REOPEN_TIME` (the last round stops once every grain
+sleeps again) and measures how far each grain moved. Where no grain moved more than
 :data:`REOPEN_TOLERANCE` of its diameter, that starting state is the pack; otherwise the state
 reached becomes the next start (at most :data:`REOPEN_ROUNDS` rounds, one for frictionless
 shaken packs, :func:`reopen_rounds`; a pack that still fails is the state its last round
-started from). Earlier rounds run
-their full length, since their end is the next round's start. The last round has no next
+started from). Every round runs as the re-opened model would (sleeping on, the ``judge``
+phase) and ends once every grain sleeps again. A round before the last whose grain has gone
+beyond :data:`REOPEN_TOLERANCE` has failed, and what is left of it is a repair: its end is the
+next round's start, and it only has to end at rest. A repair still going after
+:data:`SLEEPING_REPAIR_TIME` goes on with sleeping off (``repair``) until the pack is at rest
+by the settle rule (:mod:`.settle`: :data:`.settle.SETTLE_CHECKS` ticks in a row below the
+settle speed), then with sleeping on again (``doze``) until every grain sleeps, within
+:data:`REOPEN_TIME` in all; under a pressing lid it runs with sleeping off for the rest of the
+second (such a pack never slept in it, and the second presses it closer to its load). With
+sleeping on, every step at which some tree falls asleep solves the constraints twice
+(:func:`.settle.set_sleep`), and in a thawed 5000-sphere pile a few of its ~5000 trees fall
+asleep and are woken again all the time: the same repair (0.87 s simulated, ending at the same
+tick either way) took 0.65x the wall time with sleeping off (benchmarks/RESULTS.md, "Twentieth
+session"). Short repairs keep sleeping on: most end within a few ticks, with grains asleep
+where they stopped, and with sleeping off from the start their ends were less balanced (a
+120-sphere column of friction 0.3, 4 seeds: 3 packs with a grain out of balance by 0.5-0.9 of
+its weight, against 1 with sleeping on; its repair ran 0.33 s instead of 0.02 s). A round
+that passes runs exactly as before. The last round has no next
 start, so it stops after the first tick (:func:`.settle.tick_steps`) at which some grain is
 more than :data:`REOPEN_TOLERANCE` from its start: the round has failed, and the rest of its
 second would only cost time (the grains of a frictionless dense pack never fall asleep again,
@@ -44,7 +60,8 @@ contacts it had when the round began (``worst_contacts``): a grain that sinks by
 Checking after every tick makes the last round stricter only in principle: it fails a pack in
 which some grain is ever more than the tolerance from its start, where the full second judged
 the end alone. A pack that passes is unchanged: its round runs the whole second (or until
-every grain sleeps) and the pack is the state that round started from. A pack that fails is
+every grain sleeps; a repair, until the settle rule says at rest) and the pack is the state
+that round started from. A pack that fails is
 the state its last round started from too (the end of the round before, velocities zero): the
 state that ``max_displacement_d`` and ``round_time`` describe, so its re-opened model creeps
 that far in that time. (The state reached when the last round stops is a few ticks after a
@@ -95,7 +112,8 @@ import numpy as np
 
 from ..scene import builder
 from .cpu import RELEASED, Simulation
-from .settle import tick_steps
+from .rest import MeanSpeedWindow, rest_speed
+from .settle import SETTLE_CHECKS, set_sleep, tick_steps
 
 KEYFRAME = "settled"
 """Name of keyframe 0 of a pack's model."""
@@ -103,6 +121,10 @@ REOPEN_TIME = 1.0
 """Simulated time a re-opened pack is replayed for, s."""
 REOPEN_TOLERANCE = 0.005
 """Largest displacement in that time for the pack to count as at rest, in grain diameters."""
+JUDGE, REPAIR, DOZE = "judge", "repair", "doze"
+"""The phases of a replay round (see the module docstring)."""
+SLEEPING_REPAIR_TIME = 0.1
+"""Simulated s after which a failed round that is still going continues with sleeping off."""
 REOPEN_ROUNDS = 2
 """Rounds of replaying before the run gives up (and reports the displacement), unless the
 spec's ``solver.reopen_rounds`` or :func:`reopen_rounds` says otherwise."""
@@ -142,9 +164,13 @@ def _wake_all(m: mujoco.MjModel, d: mujoco.MjData) -> None:
     m.opt.enableflags = saved
 
 
-def settle_for_reopening(sim: Simulation, rounds: int = REOPEN_ROUNDS) -> dict:
+def settle_for_reopening(sim: Simulation, rounds: int = REOPEN_ROUNDS, repair_until_rest: bool | None = None) -> dict:
     """Bring the pack to a state that stays at rest when re-opened (see the module docstring),
-    in at most ``rounds`` rounds (:func:`reopen_rounds`).
+    in at most ``rounds`` rounds (:func:`reopen_rounds`). A failed round before the last that
+    is still going after :data:`SLEEPING_REPAIR_TIME` goes on as a repair with sleeping off
+    until the settle rule says at rest (``repair_until_rest``; False: for the rest of
+    :data:`REOPEN_TIME`, as a pack under a pressing lid, which never sleeps, did; None: False
+    where the scene has a lid, True otherwise).
 
     Leaves ``sim.data`` at that state (velocities zero) and returns diagnostics: 'rounds'
     (run), 'max_rounds' (``rounds``),
@@ -157,6 +183,8 @@ def settle_for_reopening(sim: Simulation, rounds: int = REOPEN_ROUNDS) -> dict:
     freely) and 'worst_contacts' (its contacts at the round's start, distance <= 0).
     """
     m, d = sim.model, sim.data
+    if repair_until_rest is None:
+        repair_until_rest = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "lid") < 0
     live = sim.live()
     out = {"rounds": 0, "max_rounds": rounds, "max_displacement_d": 0.0, "at_rest": True, "round_time": 0.0,
            "time": 0.0}
@@ -187,12 +215,28 @@ def settle_for_reopening(sim: Simulation, rounds: int = REOPEN_ROUNDS) -> dict:
         p0 = sim.qpos(live)[:, :3].copy()
         contacts0 = contacts_of(sim.body[live])
         t0 = d.time
+        phase, failed = JUDGE, False  # see the module docstring
+        calm, window = 0, MeanSpeedWindow(nstep * m.opt.timestep)
         while d.time - t0 < REOPEN_TIME - 0.5 * m.opt.timestep:
             sim.step(min(nstep, max(1, int(round((REOPEN_TIME - (d.time - t0)) / m.opt.timestep)))))
+            if phase == REPAIR:
+                if repair_until_rest:
+                    mean = window.update(live, sim.qpos(live)[:, :3], d.time)
+                    calm = calm + 1 if rest_speed(sim.speeds(live).max(), mean) < sim.opts.settle_speed else 0
+                    if calm >= SETTLE_CHECKS:
+                        phase = DOZE
+                        set_sleep(sim, True)
+                continue
             if not d.tree_awake[trees].any():
                 break
-            if last and np.linalg.norm(displacements(p0), axis=1).max() > REOPEN_TOLERANCE:
-                break                # the verdict is known: the rest of the second is not used
+            if not failed and np.linalg.norm(displacements(p0), axis=1).max() > REOPEN_TOLERANCE:
+                if last:
+                    break            # the verdict is known: the rest of the second is not used
+                failed = True        # what is left of this round is a repair
+            if failed and phase == JUDGE and d.time - t0 >= SLEEPING_REPAIR_TIME - 0.5 * m.opt.timestep:
+                phase = REPAIR
+                set_sleep(sim, False)
+        set_sleep(sim, True)
         shift = displacements(p0)
         moved = np.linalg.norm(shift, axis=1)
         worst = int(np.argmax(moved))
