@@ -137,12 +137,12 @@ def _v(d_min: float, g: float = 9.81) -> float:
     return math.sqrt(g * d_min)
 
 
-def _dt_variant(factor: float):
+def _dt_variant(factor: float, base: Preset = SWEEP_BASE, solref_steps: float | None = None):
+    """``base``'s timestep ``factor`` times longer, with a contact time constant of
+    ``solref_steps`` of those timesteps (None: ``base``'s number)."""
     def f(spec, d_min):
-        b = _base()
-        dt = factor * b.dt_fraction * _t(d_min)
-        # keep the contact time constant at the preset's number of timesteps
-        return _solver(spec, timestep=dt, solref_timeconst=b.solref_steps * dt)
+        dt = factor * base.dt_fraction * _t(d_min)
+        return _solver(spec, timestep=dt, solref_timeconst=(solref_steps or base.solref_steps) * dt)
     return f
 
 
@@ -218,26 +218,18 @@ PRESET_VARIANTS = ("preset fast", "preset balanced", "preset accurate")
 """Variants run over ``--seeds`` seeds and ranked on statistics (:func:`ranked`)."""
 
 
-def _balanced_dt(factor: float, solref_steps: float | None = None):
-    """Today's 'balanced' preset with its timestep ``factor`` times longer and its contact
-    time constant ``solref_steps`` of those timesteps (None: balanced's number)."""
-    def f(spec, d_min):
-        b = PRESETS["balanced"]
-        dt = factor * b.dt_fraction * _t(d_min)
-        return _solver(spec, timestep=dt, solref_timeconst=(solref_steps or b.solref_steps) * dt)
-    return f
-
-
 FRONTIER = {
-    "balanced dt x1.4": (1.4, _balanced_dt(1.4)),
-    "balanced dt x2": (2.0, _balanced_dt(2.0)),
-    "balanced dt x2 solref 2": (2.0, _balanced_dt(2.0, 2.0)),
-    "balanced dt x2.8": (2.8, _balanced_dt(2.8)),
+    "balanced dt x1.4": (1.4, None),
+    "balanced dt x2": (2.0, None),
+    "balanced dt x2 solref 2": (2.0, 2.0),
+    "balanced dt x2.8": (2.8, None),
 }
-"""The cost-error frontier (``--part frontier``): 'balanced' with a longer timestep (and so a
-longer contact time constant, the overlap's scale), each over ``--seeds`` seeds beside the
-presets. {name: (timestep factor, variant)}. (At 4x, 'fast''s timestep, 1000 Perlin grains of
-amplitude 0.2 did not come to rest in 10 s simulated: fastest grain 0.49 m/s.)"""
+"""The cost-error frontier (``--part frontier``): today's 'balanced' with a longer timestep
+(and so a longer contact time constant, the overlap's scale), each over ``--seeds`` seeds
+beside the presets. {name: (timestep factor, contact time constant in timesteps or None:
+balanced's)}; the variant is ``_dt_variant(factor, PRESETS['balanced'], steps)``. (At 4x,
+'fast''s timestep, 1000 Perlin grains of amplitude 0.2 did not come to rest in 10 s
+simulated: fastest grain 0.49 m/s.)"""
 
 SHAPE_ONLY = ("hull cap 16", "hull cap 64")
 """Variants that only matter for mesh grains (skipped for sphere scenes)."""
@@ -333,8 +325,13 @@ def run_part(part: str, args, path: Path) -> None:
             continue
         spec = scene_spec(scene, args.n, seed, max_time=args.max_time)
         d_min = float(plan_population(spec).diameter.min())
-        make = FRONTIER[variant][1] if variant in FRONTIER else VARIANTS.get(variant)
-        spec = reference(spec, d_min) if variant == "reference" else make(spec, d_min)
+        if variant == "reference":
+            spec = reference(spec, d_min)
+        elif variant in FRONTIER:
+            factor, steps = FRONTIER[variant]
+            spec = _dt_variant(factor, PRESETS["balanced"], steps)(spec, d_min)
+        else:
+            spec = VARIANTS[variant](spec, d_min)
         try:
             row = measure(spec, args.wall_band)
         except Exception:  # analysis failure: record, continue
@@ -513,7 +510,7 @@ def frontier_report(path: Path, args) -> None:
     rank = ranked(runs, args.n, args.scenes, names)
     print(f"\nN = {args.n} grains per scene, interior band {args.wall_band} d, {args.seeds} seeds a variant")
     print_ranked(rank, args.scenes)
-    factor = {"preset balanced": 1.0, **{k: f for k, (f, _) in FRONTIER.items() if "solref" not in k}}
+    factor = {"preset balanced": 1.0, **{k: f for k, (f, steps) in FRONTIER.items() if steps is None}}
     fits = {}
     for s in args.scenes:
         pts = [(factor[v] ** 2, rank[v][s]["phi"]["diff"]) for v in factor if "phi" in rank[v].get(s, {})]
@@ -588,6 +585,8 @@ def main() -> None:
     ap.add_argument("--reverse", action="store_true", help="--part frontier: run its list from the end")
     args = ap.parse_args()
     path = Path(args.json)
+    if args.part in ("report", "frontier-report") and not path.is_file():
+        ap.error(f"--json {path}: no such file (run a part that measures first)")
     if args.part not in ("report", "frontier-report"):
         run_part(args.part, args, path)
     if args.part in ("all", "report", "variants", "presets"):

@@ -32,7 +32,6 @@ import sys
 import time
 from pathlib import Path
 
-import mujoco
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -44,8 +43,7 @@ from particula_mj import spec as S  # noqa: E402
 from particula_mj.sim import protocol, settled_model  # noqa: E402
 from particula_mj.sim.burial import buried_at_rest  # noqa: E402
 from particula_mj.sim.cpu import FROZEN, Simulation  # noqa: E402
-from particula_mj.sim.rest import MeanSpeedWindow, rest_speed  # noqa: E402
-from particula_mj.sim.settle import SETTLE_CHECKS, set_sleep, settle, tick_steps  # noqa: E402
+from particula_mj.sim.settle import RestTest, set_sleep, settle, tick_steps  # noqa: E402
 
 
 def scene_spec(scene: str, n: int, seed: int, amplitude: float, kind: str, friction: float = 0.5,
@@ -89,9 +87,8 @@ def run_round(sim, k: int, stop_on_failure: bool, damp_on_failure: bool, frozen:
     p0 = sim.qpos(live)[:, :3].copy()
     t0, w0 = d.time, time.perf_counter()
     ticks = []
-    calm = 0
-    window = MeanSpeedWindow(tick_steps(sim.opts) * sim.opts.timestep)
-    until_rest = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "lid") < 0
+    rest = RestTest(tick_steps(sim.opts) * sim.opts.timestep)
+    until_rest = not settled_model.has_lid(m)
     phase, judged_failed = settled_model.JUDGE, False
     while d.time - t0 < settled_model.REOPEN_TIME - 0.5 * m.opt.timestep:
         sim.step(tick_steps(sim.opts))
@@ -102,12 +99,9 @@ def run_round(sim, k: int, stop_on_failure: bool, damp_on_failure: bool, frozen:
         if damp_on_failure and sim.damping_tau is None and failed:
             sim.set_damping(sim.opts.quench_tau)
         if phase == settled_model.REPAIR:
-            if until_rest:
-                vmean = window.update(live, sim.qpos(live)[:, :3], d.time)
-                calm = calm + 1 if rest_speed(speed.max(), vmean) < sim.opts.settle_speed else 0
-                if calm >= SETTLE_CHECKS:
-                    phase = settled_model.DOZE
-                    set_sleep(sim, True)
+            if until_rest and rest.update(sim)[0]:
+                phase = settled_model.DOZE
+                set_sleep(sim, True)
             continue
         if (stop_on_failure and failed) or not d.tree_awake[trees].any():
             break

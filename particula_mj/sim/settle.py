@@ -197,32 +197,52 @@ def settle(sim: Simulation, min_time: float, max_time: float, label: str, progre
         sim.set_damping(None)
 
 
+class RestTest:
+    """The settle rule, checked at tick ends (see the module docstring): at rest once
+    :data:`SETTLE_CHECKS` tick ends in a row had a rest speed below the settle speed.
+
+    Args:
+        window: simulated s of the mean speed (one tick; widened once a phase is damped).
+    """
+
+    def __init__(self, window: float):
+        self.window = MeanSpeedWindow(window)
+        self.calm = 0
+
+    def update(self, sim: Simulation, still: Callable[[], bool] | None = None) -> tuple[bool, float, float, float]:
+        """Check the live grains after a tick (``still``: an extra condition for a calm tick).
+
+        Returns:
+            at rest, the fastest grain's speed, the fastest mean speed and the rest speed, m/s.
+        """
+        live = sim.live()
+        vmax = float(sim.speeds(live).max()) if len(live) else 0.0
+        vmean = self.window.update(live, sim.qpos(live)[:, :3], sim.data.time)
+        speed = float(rest_speed(vmax, vmean))
+        self.calm = self.calm + 1 if speed < sim.opts.settle_speed and (still is None or still()) else 0
+        return self.calm >= SETTLE_CHECKS, vmax, vmean, speed
+
+
 def _settle_loop(sim, min_time, max_time, label, progress, on_tick, after_tick, still, quench_after) -> Settled:
     nstep = tick_steps(sim.opts)
     t0 = sim.data.time
-    calm = 0
     quenched = None
-    window = MeanSpeedWindow(nstep * sim.opts.timestep)  # one tick, until the quench
+    test = RestTest(nstep * sim.opts.timestep)  # one tick, until the quench
     while True:
         if quenched is None and sim.data.time - t0 >= quench_after:
             quenched = sim.data.time - t0
             sim.set_damping(sim.opts.quench_tau)
-            window.window = QUENCHED_WINDOW_SECONDS
+            test.window.window = QUENCHED_WINDOW_SECONDS
         if on_tick is not None:
             on_tick(sim)
         sim.step(nstep)
         if after_tick is not None:
             after_tick(sim)
-        live = sim.live()
-        pos = sim.qpos(live)[:, :3]
-        vmax = float(sim.speeds(live).max()) if len(live) else 0.0
-        vmean = window.update(live, pos, sim.data.time)
-        speed = float(rest_speed(vmax, vmean))
-        calm = calm + 1 if speed < sim.opts.settle_speed and (still is None or still()) else 0
+        calm, vmax, vmean, speed = test.update(sim, still)
         elapsed = sim.data.time - t0
         if progress is not None:
             progress.settling(label, speed, sim.opts.settle_speed, sim.data.time)
-        if calm >= SETTLE_CHECKS and elapsed >= min_time:
+        if calm and elapsed >= min_time:
             return Settled(True, elapsed, vmax, vmean, quenched)
         if elapsed > max_time:
             return Settled(False, elapsed, vmax, vmean, quenched)
@@ -273,4 +293,4 @@ def run_until_rest(sim: Simulation, min_time: float, max_time: float, label: str
 
 __all__ = ["TICK_SECONDS", "SETTLE_CHECKS", "QUENCHED_WINDOW_SECONDS", "VIOLENT_RATTLE", "ViolentRattleWarning", "warn_if_violent_rattle",
            "Progress", "set_sleep",
-           "tick_steps", "report", "Settled", "settle", "run_until_rest"]
+           "tick_steps", "report", "Settled", "RestTest", "settle", "run_until_rest"]

@@ -112,8 +112,7 @@ import numpy as np
 
 from ..scene import builder
 from .cpu import RELEASED, Simulation
-from .rest import MeanSpeedWindow, rest_speed
-from .settle import SETTLE_CHECKS, set_sleep, tick_steps
+from .settle import RestTest, set_sleep, tick_steps
 
 KEYFRAME = "settled"
 """Name of keyframe 0 of a pack's model."""
@@ -164,13 +163,17 @@ def _wake_all(m: mujoco.MjModel, d: mujoco.MjData) -> None:
     m.opt.enableflags = saved
 
 
-def settle_for_reopening(sim: Simulation, rounds: int = REOPEN_ROUNDS, repair_until_rest: bool | None = None) -> dict:
+def has_lid(m: mujoco.MjModel) -> bool:
+    """Whether the scene has a lid (a repair under it runs to the end of its round)."""
+    return mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "lid") >= 0
+
+
+def settle_for_reopening(sim: Simulation, rounds: int = REOPEN_ROUNDS) -> dict:
     """Bring the pack to a state that stays at rest when re-opened (see the module docstring),
     in at most ``rounds`` rounds (:func:`reopen_rounds`). A failed round before the last that
     is still going after :data:`SLEEPING_REPAIR_TIME` goes on as a repair with sleeping off
-    until the settle rule says at rest (``repair_until_rest``; False: for the rest of
-    :data:`REOPEN_TIME`, as a pack under a pressing lid, which never sleeps, did; None: False
-    where the scene has a lid, True otherwise).
+    until the settle rule says at rest (under a lid, :func:`has_lid`: for the rest of
+    :data:`REOPEN_TIME`, as a pressed pack, which never sleeps, did).
 
     Leaves ``sim.data`` at that state (velocities zero) and returns diagnostics: 'rounds'
     (run), 'max_rounds' (``rounds``),
@@ -183,8 +186,7 @@ def settle_for_reopening(sim: Simulation, rounds: int = REOPEN_ROUNDS, repair_un
     freely) and 'worst_contacts' (its contacts at the round's start, distance <= 0).
     """
     m, d = sim.model, sim.data
-    if repair_until_rest is None:
-        repair_until_rest = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "lid") < 0
+    repair_until_rest = not has_lid(m)
     live = sim.live()
     out = {"rounds": 0, "max_rounds": rounds, "max_displacement_d": 0.0, "at_rest": True, "round_time": 0.0,
            "time": 0.0}
@@ -216,16 +218,13 @@ def settle_for_reopening(sim: Simulation, rounds: int = REOPEN_ROUNDS, repair_un
         contacts0 = contacts_of(sim.body[live])
         t0 = d.time
         phase, failed = JUDGE, False  # see the module docstring
-        calm, window = 0, MeanSpeedWindow(nstep * m.opt.timestep)
+        rest = RestTest(nstep * m.opt.timestep)
         while d.time - t0 < REOPEN_TIME - 0.5 * m.opt.timestep:
             sim.step(min(nstep, max(1, int(round((REOPEN_TIME - (d.time - t0)) / m.opt.timestep)))))
             if phase == REPAIR:
-                if repair_until_rest:
-                    mean = window.update(live, sim.qpos(live)[:, :3], d.time)
-                    calm = calm + 1 if rest_speed(sim.speeds(live).max(), mean) < sim.opts.settle_speed else 0
-                    if calm >= SETTLE_CHECKS:
-                        phase = DOZE
-                        set_sleep(sim, True)
+                if repair_until_rest and rest.update(sim)[0]:
+                    phase = DOZE
+                    set_sleep(sim, True)
                 continue
             if not d.tree_awake[trees].any():
                 break
@@ -288,4 +287,4 @@ def settled_model_xml(sim: Simulation) -> str:
     return s.to_xml()
 
 
-__all__ = ["KEYFRAME", "REOPEN_TIME", "REOPEN_TOLERANCE", "settle_for_reopening", "settled_model_xml"]
+__all__ = ["KEYFRAME", "REOPEN_TIME", "REOPEN_TOLERANCE", "has_lid", "settle_for_reopening", "settled_model_xml"]
