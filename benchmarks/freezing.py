@@ -6,7 +6,8 @@ amplitude 0.2; friction 0.5) with ``solver.freeze_depth`` = ``--depth`` and = 0 
 0 .. k-1. Per setting: the mean interior porosity (exact mesh clipping, ``--wall-band`` mean
 diameters from walls, floor and top surface) and mean coordination (MuJoCo contacts of grains
 at least 1 d from walls and top), each with its 95 % confidence interval over the seeds
-(Student t), the difference on - off with its 95 % interval (Welch), and the median CPU s.
+(Student t), the difference on - off with its 95 % interval (Welch) and seed by seed (paired,
+Student t), and the median CPU s.
 Rows are appended to ``--json`` (JSON lines) as they finish, so a run can be resumed.
 
     python benchmarks/freezing.py --n 1000 --shapes sphere perlin --seeds 5 --json freezing.jsonl
@@ -30,6 +31,12 @@ from pour import pour_spec
 def ci(x: np.ndarray) -> float:
     """95 % confidence half-width of the mean of x (Student t)."""
     return float(student.ppf(0.975, len(x) - 1) * x.std(ddof=1) / math.sqrt(len(x))) if len(x) > 1 else math.nan
+
+
+def paired_differences(on: list[dict], off: list[dict], field: str) -> np.ndarray:
+    """(k,) on - off of ``field`` for the seeds measured both ways."""
+    by_seed = {r["seed"]: r[field] for r in off}
+    return np.array([r[field] - by_seed[r["seed"]] for r in on if r["seed"] in by_seed])
 
 
 def main() -> None:
@@ -77,6 +84,9 @@ def main() -> None:
                 c = ttest_ind(a, b, equal_var=False).confidence_interval(0.95)
                 print(f"  {label} on - off: {a.mean() - b.mean():+.4f}, 95 % CI [{c.low:+.4f}, {c.high:+.4f}]"
                       f" ({'contains 0' if c.low <= 0 <= c.high else 'excludes 0'})")
+                paired = paired_differences(sel[args.depth], sel[0.0], field)
+                if len(paired) >= 2:
+                    print(f"    seed by seed ({len(paired)} seeds): {paired.mean():+.4f} +- {ci(paired):.4f} (95 %)")
             on = np.median([r["cpu_s"] for r in sel[args.depth]])
             off = np.median([r["cpu_s"] for r in sel[0.0]])
             print(f"  CPU on / off: {on / off:.2f}")
