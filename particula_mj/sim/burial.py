@@ -19,11 +19,14 @@ to a hole or a bare floor is never deep). Each freeze recompiles the scene
 (:meth:`.cpu.Simulation.rebuild`), so grains are frozen in batches: at least
 :data:`MIN_BATCH` grains and :data:`MIN_SHARE` of the live ones.
 
-**What it changes** (benchmarks/freezing.py, RESULTS.md): interior porosity agrees with
-freezing off within 0.001-0.005 per seed (1000 spheres, 500 Perlin grains); the
-coordination of 1000-sphere pours came out 0.07-0.14 lower in every seed (a frozen grain
-stops creeping into contact with its neighbours; a 0.1 s settle of the thawed pack did not
-bring it back), within the 95 % intervals only just.
+**What it changes** (benchmarks/freezing.py, RESULTS.md): at 2000 spheres and 2000 Perlin
+grains (5 seeds, 4 d) interior porosity and coordination agree with freezing off within
+their 95 % intervals; seed by seed, Perlin packs came out 0.0014 looser with 0.066 fewer
+contacts a grain (a frozen grain stops creeping into contact with its neighbours), spheres
+showed no resolved change. **What it saves** depends on how deep the pile gets: 0.77x the
+CPU time at 2000 Perlin grains and 0.57x the wall time at 5000 spheres (one seed), but
+1.17x (a cost; median, 0.71-1.48x by seed) at 2000 spheres (a pile ~9 diameters
+deep; where the time goes there was not measured).
 """
 
 from __future__ import annotations
