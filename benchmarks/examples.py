@@ -25,7 +25,8 @@ from particula_mj.sim.protocol import build_pack
 
 
 def example_spec(path: str, grains: int | None, seed: int, freeze_depth: float | None, friction: float | None,
-                 amplitude: float | None, threads: int | None, quench_after: float | None = None):
+                 amplitude: float | None, threads: int | None, quench_after: float | None = None,
+                 impratio: float | None = None):
     spec = read_parameters(path, seed=seed)
     if grains:
         spec = replace(spec, grain_count=grains)
@@ -44,6 +45,8 @@ def example_spec(path: str, grains: int | None, seed: int, freeze_depth: float |
         solver = replace(solver, freeze_depth=freeze_depth)
     if quench_after is not None:
         solver = replace(solver, quench_after=quench_after)
+    if impratio is not None:
+        solver = replace(solver, impratio=impratio)
     return replace(spec, layers=layers, container=container, solver=solver)
 
 
@@ -58,6 +61,7 @@ def main() -> None:
     ap.add_argument("--amplitude", type=float, default=None, help="every Perlin group's amplitude")
     ap.add_argument("--quench-after", type=float, default=None, help="solver.quench_after, s (inf: never)")
     ap.add_argument("--threads", type=int, default=None)
+    ap.add_argument("--impratio", type=float, default=None, help="solver.impratio (default: the preset's)")
     ap.add_argument("--json", help="append the rows (JSON lines) to this file")
     args = ap.parse_args()
     name = os.path.basename(args.file)
@@ -67,10 +71,10 @@ def main() -> None:
     for depth in args.freeze_depth:
         for seed in args.seeds:
             spec = example_spec(args.file, args.grains, seed, depth, args.friction, args.amplitude, args.threads,
-                                args.quench_after)
+                                args.quench_after, args.impratio)
             t, c = time.perf_counter(), time.process_time()
             row = {"example": name, "n": spec.grain_count, "freeze_depth": spec.solver.freeze_depth, "seed": seed,
-                   "friction": args.friction, "amplitude": args.amplitude}
+                   "friction": args.friction, "amplitude": args.amplitude, "impratio": spec.solver.impratio}
             try:
                 pack = build_pack(spec)
                 prov = pack.provenance

@@ -4,7 +4,7 @@ Builds loose packs of N spheres and N Perlin grains (amplitude 0.2) with the 'ba
 preset and prints wall and CPU time, simulated time, steps per second, the share of wall time
 spent inside mj_step, the grains frozen by burial freezing, and the growth exponent of wall
 (and CPU) time with N (least squares in log-log). ``--freeze-depth 0`` switches burial
-freezing off (the default is the spec's), ``--threads`` sets MuJoCo's thread pool.
+freezing off (the default is the spec's), ``--threads`` sets MuJoCo's thread pool, ``--impratio`` the friction's impedance ratio.
 
     python benchmarks/pour.py --sizes 250 500 1000 2000 5000 --shapes sphere perlin --repeats 1
     python benchmarks/pour.py --sizes 1000 --freeze-depth 0 4 --repeats 3   # freezing off / on
@@ -25,13 +25,13 @@ from particula_mj.sim.protocol import build_pack
 
 def pour_spec(n: int, shape: str, seed: int, freeze_depth: float | None = None, threads: int | None = None,
               rate: float | None = None, friction: float = 0.5, protocol: str = "loose",
-              quench_after: float | None = None) -> S.PackSpec:
+              quench_after: float | None = None, impratio: float | None = None) -> S.PackSpec:
     if shape == "sphere":
         grain = S.GrainShape(kind="sphere")
     else:
         grain = S.GrainShape(kind="perlin", amplitude=0.2, unique_shapes=32)
     group = S.GrainGroup(shape=grain, size=S.SizeDistribution(kind="constant", diameter=0.01), friction=friction)
-    solver = S.SolverSettings(threads=threads, deposition_rate=rate)
+    solver = S.SolverSettings(threads=threads, deposition_rate=rate, impratio=impratio)
     if freeze_depth is not None:
         solver = S.replace(solver, freeze_depth=freeze_depth)
     if quench_after is not None:
@@ -41,11 +41,12 @@ def pour_spec(n: int, shape: str, seed: int, freeze_depth: float | None = None, 
 
 
 def measure(n: int, shape: str, repeats: int, freeze_depth: float | None = None, threads: int | None = None,
-            seed0: int = 0) -> dict:
+            seed0: int = 0, impratio: float | None = None) -> dict:
     walls, rows = [], []
     for r in range(repeats):
         t, c = time.perf_counter(), time.process_time()
-        pack = build_pack(pour_spec(n, shape, seed=seed0 + r, freeze_depth=freeze_depth, threads=threads))
+        pack = build_pack(pour_spec(n, shape, seed=seed0 + r, freeze_depth=freeze_depth, threads=threads,
+                                    impratio=impratio))
         wall, cpu = time.perf_counter() - t, time.process_time() - c
         prov = pack.provenance
         walls.append(wall)
@@ -54,6 +55,7 @@ def measure(n: int, shape: str, repeats: int, freeze_depth: float | None = None,
                      "max_pen_over_d": prov["max_penetration"] / 0.01, "seed": seed0 + r,
                      "frozen": sum(lay.get("frozen", 0) for lay in prov["layers"]),
                      "threads": prov["solver"]["threads"], "freeze_depth": prov["solver"]["freeze_depth"],
+                     "impratio": prov["solver"]["impratio"],
                      "phase_wall_s": prov["wall_time"], "reopen": prov["reopen"]})
     med = rows[int(np.argsort(walls)[len(walls) // 2])]
     med.update({"n": n, "shape": shape, "repeats": repeats, "wall_all": walls, "cpu_all": [r["cpu_s"] for r in rows],
@@ -71,6 +73,7 @@ def main() -> None:
     ap.add_argument("--freeze-depth", type=float, nargs="+", default=[None],
                     help="burial freezing depths to compare, mean diameters (0: off; default: the spec's)")
     ap.add_argument("--threads", type=int, default=None, help="MuJoCo threads (default: the cores available)")
+    ap.add_argument("--impratio", type=float, default=None, help="solver.impratio (default: the preset's)")
     ap.add_argument("--json", help="write the rows to this file")
     args = ap.parse_args()
     rows = []
@@ -79,7 +82,7 @@ def main() -> None:
     for shape in args.shapes:
         for depth in args.freeze_depth:
             for n in args.sizes:
-                row = measure(n, shape, args.repeats, depth, args.threads, args.seed)
+                row = measure(n, shape, args.repeats, depth, args.threads, args.seed, args.impratio)
                 rows.append(row)
                 print(f"{shape:7} {n:5d} {row['freeze_depth']:6.1f} {row['wall_s']:8.1f} {row['cpu_s']:7.1f} "
                       f"{row['sim_s']:6.2f} {row['steps']:6d} {row['steps_per_s']:8.1f} "

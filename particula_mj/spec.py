@@ -348,6 +348,10 @@ class SolverSettings:
         iterations: solver iterations.
         tolerance: solver tolerance.
         cone: 'pyramidal' or 'elliptic'.
+        impratio: MuJoCo's ratio of the friction constraints' impedance to the normal one's
+            (elliptic cones): 1 lets a contact below its friction limit creep (MuJoCo's
+            friction is soft), larger values make friction harder, closer to Coulomb's
+            stick; too large for the timestep diverges (see docs/presets.md).
         solref_timeconst: contact stiffness time constant, s (kept >= 2 x timestep).
         solimp: contact impedance (dmin, dmax, width).
         sleep: let settled grains sleep (MuJoCo's island sleeping).
@@ -383,6 +387,7 @@ class SolverSettings:
     iterations: int | None = None
     tolerance: float | None = None
     cone: str | None = None
+    impratio: float | None = None
     solref_timeconst: float | None = None
     solimp: tuple[float, float, float] | None = None
     sleep: bool | None = None
@@ -408,6 +413,9 @@ class SolverSettings:
         _positive("tolerance", self.tolerance, allow_none=True)
         if self.cone is not None:
             _choice("cone", self.cone, CONES)
+        if self.impratio is not None:
+            _require("impratio", self.impratio, _is_number(self.impratio) and 1 <= self.impratio <= 100,
+                     "must be a number from 1 to 100")
         _positive("solref_timeconst", self.solref_timeconst, allow_none=True)
         if self.solimp is not None:
             ok = (isinstance(self.solimp, (tuple, list)) and len(self.solimp) == 3

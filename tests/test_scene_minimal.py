@@ -255,3 +255,18 @@ def test_gaps_and_support_of_grains_without_contact():
     assert checked["grains_without_contact"] == 3
     assert checked["unsupported_grains"] == 1
     assert check_pack(pack, pop.radius)["unsupported_grains"] == 3     # no gaps: every grain without contact
+
+
+def test_impratio_reaches_the_compiled_scene_and_the_stored_model():
+    """``solver.impratio`` is MuJoCo's friction-to-normal impedance ratio: the preset's (1) by
+    default, the spec's when given, in the compiled scene, the provenance and the pack's model."""
+    from particula_mj.sim.assemble import assemble_pack, provenance
+    for value, expected in ((None, 1.0), (3.0, 3.0)):
+        spec = spec_of(n=3, container=S.Container(**SMALL_BOX), solver=S.SolverSettings(impratio=value))
+        mjs, pop, opts, layout = scene(spec)
+        assert opts.impratio == expected
+        sim = Simulation.all_released(pop, opts, mjs, layout)
+        assert sim.model.opt.impratio == expected
+        pack = assemble_pack(spec, sim, provenance(spec, opts, "cpu"), None)
+        assert pack.provenance["solver"]["impratio"] == expected
+        assert mujoco.MjModel.from_xml_string(pack.model_xml).opt.impratio == expected

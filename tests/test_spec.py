@@ -60,6 +60,9 @@ def test_with_value_edits_one_nested_field():
     ("[solver]\nreopen_rounds = 0", "solver.reopen_rounds"),
     ("[solver]\nreopen_rounds = 1.5", "solver.reopen_rounds"),
     ("[solver]\nreopen_rounds = true", "solver.reopen_rounds"),
+    ("[solver]\nimpratio = 0.5", "solver.impratio"),
+    ("[solver]\nimpratio = 'hard'", "solver.impratio"),
+    ("[solver]\nimpratio = true", "solver.impratio"),
     ("seed = 'abc'", "seed"),
 ])
 def test_bad_fields_are_named(text, field):

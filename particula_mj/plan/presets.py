@@ -31,6 +31,7 @@ class Preset:
         settle_fraction: settle speed as a fraction of sqrt(g d_min).
         impedance: solimp (dmin, dmax): constraint impedance at zero and at ``solimp_width``
             penetration (closer to 1: harder contacts, less penetration, harder to solve).
+        impratio: friction-to-normal impedance ratio (MuJoCo ``opt.impratio``, elliptic cones).
     """
 
     dt_fraction: float
@@ -44,6 +45,7 @@ class Preset:
     sleep_fraction: float
     settle_fraction: float
     impedance: tuple[float, float] = (0.9, 0.95)
+    impratio: float = 1.0
 
 
 PRESETS: dict[str, Preset] = {
@@ -65,6 +67,7 @@ class SolverOptions:
         cone: 'pyramidal' or 'elliptic'.
         solref_timeconst: contact time constant, s.
         solimp: (dmin, dmax, width[m]).
+        impratio: friction-to-normal impedance ratio (MuJoCo ``opt.impratio``).
         sleep: island sleeping on.
         sleep_tolerance: MuJoCo sleep tolerance (velocity scale, m/s).
         settle_speed: m/s, a layer is at rest when every grain is slower, or no grain's mean
@@ -97,6 +100,7 @@ class SolverOptions:
     threads: int = 1
     quench_after: float = math.inf
     quench_tau: float = 0.0
+    impratio: float = 1.0
 
     def to_dict(self) -> dict:
         from dataclasses import asdict
@@ -175,6 +179,7 @@ def resolve_solver(settings: SolverSettings, d_min: float, gravity: float = 9.81
         threads=settings.threads if settings.threads is not None else available_cores(),
         quench_after=float(settings.quench_after),
         quench_tau=QUENCH_TAU * t_free,
+        impratio=float(settings.impratio or p.impratio),
     )
 
 

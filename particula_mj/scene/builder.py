@@ -87,6 +87,7 @@ def new_scene(pop: Population, opts: SolverOptions, gravity: float, shaking: Sha
     o.iterations = opts.iterations
     o.tolerance = opts.tolerance
     o.cone = mujoco.mjtCone.mjCONE_ELLIPTIC if opts.cone == "elliptic" else mujoco.mjtCone.mjCONE_PYRAMIDAL
+    o.impratio = opts.impratio
     o.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
     if opts.sleep:
         o.enableflags |= mujoco.mjtEnableBit.mjENBL_SLEEP

@@ -10,7 +10,8 @@ phase that shakes or presses and for the output's contacts (:meth:`.cpu.Simulati
 
 **The rule** (checked every ``solver.freeze_interval`` s simulated, :class:`BurialFreezer`):
 a released grain is frozen when, at two checks in a row, it was slower than the settle speed
-and its top lay more than ``solver.freeze_depth`` mean diameters under the local free surface.
+(times :data:`SPEED_SHARE`, 1) and its top lay more than ``solver.freeze_depth`` mean diameters
+under the local free surface.
 The local surface: the footprint is cut into square cells of :data:`SURFACE_CELL` mean
 diameters; a cell's height is the highest top (centroid height + bounding radius) of a grain
 at rest in it (slower than ``slow``, or static); a grain's local surface is the lowest cell
@@ -25,8 +26,12 @@ their 95 % intervals; seed by seed, Perlin packs came out 0.0014 looser with 0.0
 contacts a grain (a frozen grain stops creeping into contact with its neighbours), spheres
 showed no resolved change. **What it saves** depends on how deep the pile gets: 0.77x the
 CPU time at 2000 Perlin grains and 0.57x the wall time at 5000 spheres (one seed), but
-1.17x (a cost; median, 0.71-1.48x by seed) at 2000 spheres (a pile ~9 diameters
-deep; where the time goes there was not measured).
+1.17x (a cost; median, 0.71-1.48x by seed) at 2000 spheres (a pile ~9 diameters deep). There
+the pour is faster, but a frozen grain was only slower than the settle speed, not still: thawed
+under the pile that grew on it, the bed resumes its creep at once (the top sinks 3-7 % of a
+diameter, against 1 % without freezing) and the re-open replay repairs that with every grain
+live (benchmarks/thaw_settling.py). Freezing only slower grains (:data:`SPEED_SHARE` 0.1-0.3)
+removes most of that repair at 2000 spheres but made 5000 spheres 1.3-1.5x slower.
 """
 
 from __future__ import annotations
@@ -45,6 +50,9 @@ MIN_BATCH = 50
 """Fewest grains frozen at once (each freeze recompiles the scene)."""
 MIN_SHARE = 0.1
 """Fewest grains frozen at once, as a share of the live grains."""
+SPEED_SHARE = 1.0
+"""A grain is frozen only while slower than this share of the settle speed (see the module
+docstring for 0.1 and 0.3)."""
 
 
 def local_depth(c, pos: np.ndarray, radius: np.ndarray, resting: np.ndarray, cell: float) -> np.ndarray:
@@ -87,7 +95,7 @@ def buried_at_rest(sim: Simulation, depth: float, gravity: float = 9.81) -> np.n
     d = float(pop.diameter.mean())
     resting = speed < 0.1 * math.sqrt(gravity * d)  # the pile-top test of the pour
     under = local_depth(pop.container, pos, pop.radius[ids], resting, SURFACE_CELL * d)[:len(live)]
-    return live[(under > depth * d) & (speed[:len(live)] < sim.opts.settle_speed)]
+    return live[(under > depth * d) & (speed[:len(live)] < SPEED_SHARE * sim.opts.settle_speed)]
 
 
 @dataclass
