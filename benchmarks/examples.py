@@ -22,6 +22,7 @@ import numpy as np
 from particula_mj.io.particula import read_parameters
 from particula_mj.sim.monitor import pack_interior
 from particula_mj.sim.protocol import build_pack
+from pour import layer_total
 
 
 def example_spec(path: str, grains: int | None, seed: int, freeze_depth: float | None, friction: float | None,
@@ -79,8 +80,7 @@ def main() -> None:
                 pack = build_pack(spec)
                 prov = pack.provenance
                 row.update(sim_s=prov["simulated_time"], steps=prov["steps"],
-                           frozen=sum(lay.get("frozen", 0) for lay in prov["layers"]),
-                           events=sum(lay.get("freeze_events", 0) for lay in prov["layers"]),
+                           frozen=layer_total(prov, "frozen"), events=layer_total(prov, "freeze_events"),
                            porosity=pack_interior(pack).porosity, outcome="at rest")
             except Exception as e:  # a run that fails is a row too
                 row.update(sim_s=float("nan"), steps=0, frozen=0, events=0, porosity=float("nan"),

@@ -20,7 +20,7 @@ import json
 from accuracy_cost import measure
 from particula_mj.sim import burial
 from particula_mj.sim.cpu import PARKED
-from pour import pour_spec
+from pour import layer_total, pour_spec, replay_verdict
 
 
 def main() -> None:
@@ -40,8 +40,7 @@ def main() -> None:
 
     def extra(pack) -> dict:
         prov = pack.provenance
-        return {"replay": {k: prov["reopen"][k] for k in ("rounds", "time", "at_rest", "max_displacement_d")},
-                "frozen": sum(lay.get("frozen", 0) for lay in prov["layers"]),
+        return {"replay": replay_verdict(prov), "frozen": layer_total(prov, "frozen"),
                 "phases": {k: round(v, 1) for k, v in prov["wall_time"].items()}}
 
     burial.BurialFreezer.__call__ = gated

@@ -24,14 +24,14 @@ import numpy as np
 
 from accuracy_cost import measure
 from freezing import ci, paired_differences
-from pour import pour_spec
+from pour import layer_total, pour_spec
 
 
 def replay_of(pack) -> dict:
     """The re-open replay's simulated s and verdict, and the pour's grains frozen."""
     ro = pack.provenance["reopen"]
     return {"replay_s": ro["time"], "replay_rounds": ro["rounds"], "replay_at_rest": ro["at_rest"],
-            "frozen": sum(lay.get("frozen", 0) for lay in pack.provenance["layers"])}
+            "frozen": layer_total(pack.provenance, "frozen")}
 
 
 def summary(rows: list[dict], base: list[dict]) -> str:

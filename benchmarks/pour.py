@@ -4,7 +4,8 @@ Builds loose packs of N spheres and N Perlin grains (amplitude 0.2) with the 'ba
 preset and prints wall and CPU time, simulated time, steps per second, the share of wall time
 spent inside mj_step, the grains frozen by burial freezing, and the growth exponent of wall
 (and CPU) time with N (least squares in log-log). ``--freeze-depth 0`` switches burial
-freezing off (the default is the spec's), ``--threads`` sets MuJoCo's thread pool, ``--impratio`` the friction's impedance ratio.
+freezing off (the default is the spec's), ``--threads`` sets MuJoCo's thread pool,
+``--impratio`` the friction's impedance ratio.
 
     python benchmarks/pour.py --sizes 250 500 1000 2000 5000 --shapes sphere perlin --repeats 1
     python benchmarks/pour.py --sizes 1000 --freeze-depth 0 4 --repeats 3   # freezing off / on
@@ -40,6 +41,16 @@ def pour_spec(n: int, shape: str, seed: int, freeze_depth: float | None = None, 
                       container=S.Container(kind="box", size=(1.0, 1.0, 1.0), friction=friction), solver=solver)
 
 
+def layer_total(prov: dict, key: str) -> int:
+    """A per-layer count of a pack's provenance (``'frozen'``, ``'freeze_events'``) summed over its layers."""
+    return sum(lay.get(key, 0) for lay in prov["layers"])
+
+
+def replay_verdict(prov: dict) -> dict:
+    """The re-open replay's rounds, simulated s, verdict and worst displacement (fractions of d)."""
+    return {k: prov["reopen"][k] for k in ("rounds", "time", "at_rest", "max_displacement_d")}
+
+
 def measure(n: int, shape: str, repeats: int, freeze_depth: float | None = None, threads: int | None = None,
             seed0: int = 0, impratio: float | None = None) -> dict:
     walls, rows = [], []
@@ -53,7 +64,7 @@ def measure(n: int, shape: str, repeats: int, freeze_depth: float | None = None,
         rows.append({"wall_s": wall, "cpu_s": cpu, "sim_s": prov["simulated_time"], "steps": prov["steps"],
                      "mj_step_s": prov["wall_time"]["mj_step"], "timestep": prov["solver"]["timestep"],
                      "max_pen_over_d": prov["max_penetration"] / 0.01, "seed": seed0 + r,
-                     "frozen": sum(lay.get("frozen", 0) for lay in prov["layers"]),
+                     "frozen": layer_total(prov, "frozen"),
                      "threads": prov["solver"]["threads"], "freeze_depth": prov["solver"]["freeze_depth"],
                      "impratio": prov["solver"]["impratio"],
                      "phase_wall_s": prov["wall_time"], "reopen": prov["reopen"]})

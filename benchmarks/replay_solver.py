@@ -20,7 +20,7 @@ import numpy as np
 
 from particula_mj.sim import protocol
 from particula_mj.sim.cpu import Simulation
-from pour import pour_spec
+from pour import pour_spec, replay_verdict
 
 
 def main() -> None:
@@ -59,10 +59,10 @@ def main() -> None:
         wall, cpu = time.perf_counter() - t, time.process_time() - c
     finally:
         protocol.settle_for_reopening, Simulation.step = replay, step
-    ro, it = pack.provenance["reopen"], np.array(niter)
+    it = np.array(niter)
     row = {"n": args.n, "shape": args.shape, "seed": args.seed, "iterations": args.iterations,
            "tolerance": args.tolerance, "wall_s": wall, "cpu_s": cpu, "steps": pack.provenance["steps"],
-           "replay_wall_s": seen["wall"], "replay": {k: ro[k] for k in ("rounds", "time", "at_rest", "max_displacement_d")},
+           "replay_wall_s": seen["wall"], "replay": replay_verdict(pack.provenance),
            "niter_median": float(np.median(it)), "niter_at_cap_share": float((it >= args.iterations).mean()),
            "niter_first20": it[:20].tolist()}
     print(json.dumps(row))

@@ -26,7 +26,7 @@ import numpy as np
 
 from particula_mj.sim import burial, protocol
 from particula_mj.sim.cpu import FROZEN, Simulation
-from pour import pour_spec
+from pour import layer_total, pour_spec
 
 
 def record_run(n: int, shape: str, seed: int, freeze_depth: float | None) -> dict:
@@ -52,12 +52,12 @@ def record_run(n: int, shape: str, seed: int, freeze_depth: float | None) -> dic
         wall, cpu = time.perf_counter() - t, time.process_time() - c
     finally:
         Simulation.thaw, protocol.settle_for_reopening = thaw, replay
-    d = pack.scale[seen["ids"]]
+    d, prov = pack.scale[seen["ids"]], pack.provenance
     return {"ids": seen["ids"], "frozen": np.isin(seen["ids"], seen.get("frozen", [])),
             "z_d": seen["before"][:, 2] / d, "shift_d": (seen["after"] - seen["before"]) / d[:, None],
-            "wall_s": wall, "cpu_s": cpu, "steps": pack.provenance["steps"],
-            "simulated_s": pack.provenance["simulated_time"],
-            "freeze_events": sum(lay.get("freeze_events", 0) for lay in pack.provenance["layers"]), "phase_wall_s": pack.provenance["wall_time"], "reopen": pack.provenance["reopen"]}
+            "wall_s": wall, "cpu_s": cpu, "steps": prov["steps"], "simulated_s": prov["simulated_time"],
+            "freeze_events": layer_total(prov, "freeze_events"), "phase_wall_s": prov["wall_time"],
+            "reopen": prov["reopen"]}
 
 
 def bands(run: dict, width: float) -> list[dict]:
